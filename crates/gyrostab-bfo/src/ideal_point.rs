@@ -15,6 +15,7 @@
 
 use crate::error::{BfoError, Result};
 use crate::executor::{Executor, Serial};
+use crate::observer::Observer;
 use crate::problem::{Problem, SingleObjectiveOf, with_scratch};
 use crate::single::Bfo;
 use crate::solution::Solution;
@@ -170,6 +171,38 @@ impl IdealPointMethod {
         self.run_with(problem, seed, &Serial, |p, s| self.solver.run(p, s))
     }
 
+    /// The number of solver runs for `objectives` objectives: one per
+    /// objective (none when the ideal point was given), then the compromise.
+    pub fn runs(&self, objectives: usize) -> usize {
+        if self.ideal.is_some() {
+            1
+        } else {
+            objectives + 1
+        }
+    }
+
+    /// As [`IdealPointMethod::run`], calling `observer` after every
+    /// chemotactic generation of every run. [`Generation::index`] starts
+    /// again from 1 at each run, in the order of [`IdealPointMethod::runs`]:
+    /// objective 0, 1, …, then the compromise; stopping ends only the
+    /// current run.
+    ///
+    /// [`Generation::index`]: crate::Generation::index
+    ///
+    /// # Errors
+    /// As [`IdealPointMethod::run`].
+    pub fn run_observed<P: Problem + ?Sized, O: Observer + ?Sized>(
+        &self,
+        problem: &P,
+        seed: u64,
+        observer: &mut O,
+    ) -> Result<IdealPointResult> {
+        let observer = std::cell::RefCell::new(observer);
+        self.run_with(problem, seed, &Serial, |p, s| {
+            self.solver.run_observed(p, s, &mut **observer.borrow_mut())
+        })
+    }
+
     /// As [`IdealPointMethod::run`], each run evaluating on rayon's thread
     /// pool; bit-identical to the serial method.
     ///
@@ -183,6 +216,25 @@ impl IdealPointMethod {
     ) -> Result<IdealPointResult> {
         self.run_with(problem, seed, &crate::executor::Parallel, |p, s| {
             self.solver.run_parallel(p, s)
+        })
+    }
+
+    /// As [`IdealPointMethod::run_observed`], each run evaluating on rayon's
+    /// thread pool; bit-identical to the serial method.
+    ///
+    /// # Errors
+    /// As [`IdealPointMethod::run`].
+    #[cfg(feature = "rayon")]
+    pub fn run_parallel_observed<P: Problem + Sync + ?Sized, O: Observer + ?Sized>(
+        &self,
+        problem: &P,
+        seed: u64,
+        observer: &mut O,
+    ) -> Result<IdealPointResult> {
+        let observer = std::cell::RefCell::new(observer);
+        self.run_with(problem, seed, &crate::executor::Parallel, |p, s| {
+            self.solver
+                .run_parallel_observed(p, s, &mut **observer.borrow_mut())
         })
     }
 
@@ -365,5 +417,50 @@ mod tests {
         d.evaluate(&[3.0], &mut f, &mut []);
         // √(0.25·(3 − 1)² + 0.75·(6 − 0)²) = √(1 + 27) = √28.
         assert!((f[0] - 28.0_f64.sqrt()).abs() < 1e-15);
+    }
+    #[test]
+    fn the_observer_sees_every_generation_of_every_run() {
+        struct TwoParabolas(Bounds);
+        impl Problem for TwoParabolas {
+            fn bounds(&self) -> &Bounds {
+                &self.0
+            }
+            fn objectives(&self) -> usize {
+                2
+            }
+            fn evaluate(&self, x: &[f64], f: &mut [f64], _g: &mut [f64]) {
+                f[0] = x[0] * x[0];
+                f[1] = (x[0] - 2.0) * (x[0] - 2.0);
+            }
+        }
+        let problem = TwoParabolas(Bounds::uniform(1, -5.0, 5.0).unwrap());
+        let solver = Bfo::builder()
+            .population(6)
+            .max_evaluations(600)
+            .build()
+            .unwrap();
+        let method = IdealPointMethod::new(solver, Weights::new(vec![0.5, 0.5]).unwrap());
+        let mut starts = 0;
+        let mut last_evaluations = Vec::new();
+        let mut previous = 0;
+        let observed = method
+            .run_observed(&problem, 4, &mut |g: &crate::Generation<'_>| {
+                if g.index == 1 {
+                    starts += 1;
+                    if previous > 0 {
+                        last_evaluations.push(previous);
+                    }
+                }
+                previous = g.evaluations;
+                crate::Control::Continue
+            })
+            .unwrap();
+        last_evaluations.push(previous);
+        assert_eq!(starts, method.runs(2));
+        // The runs' evaluations, plus the compromise's extra evaluation.
+        let total: usize = last_evaluations.iter().sum();
+        assert_eq!(total + 1, observed.evaluations);
+        // Observing changes nothing.
+        assert_eq!(observed, method.run(&problem, 4).unwrap());
     }
 }
