@@ -202,6 +202,20 @@ impl ParetoBfo {
         self.run_with(problem, seed, &crate::executor::Parallel, &mut NoObserver)
     }
 
+    /// As [`ParetoBfo::run_parallel`], with an observer.
+    ///
+    /// # Errors
+    /// As [`ParetoBfo::run`].
+    #[cfg(feature = "rayon")]
+    pub fn run_parallel_observed<P: Problem + Sync + ?Sized, O: Observer + ?Sized>(
+        &self,
+        problem: &P,
+        seed: u64,
+        observer: &mut O,
+    ) -> Result<ParetoResult> {
+        self.run_with(problem, seed, &crate::executor::Parallel, observer)
+    }
+
     fn run_with<P, E, O>(
         &self,
         problem: &P,

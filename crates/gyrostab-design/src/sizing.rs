@@ -1,0 +1,163 @@
+//! Sizing, the question a buyer asks first: the lightest rotor that takes
+//! out a target share of the roll with its precession within limits, set
+//! beside the rule of thumb of commercial units.
+
+use gyrostab_bfo::{Bfo, Bounds, Lifetime, MoveRule, Problem, StepSize, Tumble};
+
+use crate::assessment::Assessment;
+use crate::error::{DesignError, Result};
+use crate::problem::{Fidelity, StabiliserProblem};
+
+/// Angular momentum per kg of displacement that commercial gyro
+/// stabilisers provide, N m s/kg (DESIGN.md: 0.3–0.45; e.g. the Seakeeper
+/// M7000, 7,015 N m s for 16–25 t boats).
+pub const RULE_OF_THUMB: [f64; 2] = [0.3, 0.45];
+
+/// The outcome of [`size`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sizing {
+    /// The target roll reduction (by standard deviation), as a fraction.
+    pub target: f64,
+    /// The lightest design found, assessed as the problem assesses.
+    pub design: Assessment,
+    /// The same design assessed in the time domain.
+    pub verified: Assessment,
+    /// The vessel's displacement, kg.
+    pub displacement_mass: f64,
+    /// The total angular momentum the rule of thumb asks for, N m s
+    /// ([`RULE_OF_THUMB`] times the displacement).
+    pub rule_of_thumb: [f64; 2],
+    /// Evaluations spent.
+    pub evaluations: usize,
+}
+
+impl Sizing {
+    /// The design's total angular momentum per kg of displacement,
+    /// N m s/kg.
+    pub fn angular_momentum_per_displacement(&self) -> f64 {
+        self.design.total_angular_momentum / self.displacement_mass
+    }
+
+    /// Whether the time-domain check also reaches the target and keeps
+    /// every constraint.
+    pub fn verified_feasible(&self) -> bool {
+        self.verified.feasible() && self.verified.reduction >= self.target
+    }
+}
+
+/// Settings of [`size`]: the colony, budget and seed of its BFO run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SizingSettings {
+    /// Bacteria in the colony.
+    pub population: usize,
+    /// Evaluations of the run.
+    pub evaluations: usize,
+    /// The optimiser's seed.
+    pub seed: u64,
+}
+
+impl Default for SizingSettings {
+    fn default() -> Self {
+        Self {
+            population: 16,
+            evaluations: 1500,
+            seed: 1,
+        }
+    }
+}
+
+/// The total rotor mass of `problem`'s designs as the only objective,
+/// under its constraints.
+struct LightestRotor<'a>(&'a StabiliserProblem);
+
+impl Problem for LightestRotor<'_> {
+    fn bounds(&self) -> &Bounds {
+        self.0.bounds()
+    }
+    fn constraints(&self) -> usize {
+        self.0.constraints()
+    }
+    fn evaluate(&self, x: &[f64], objectives: &mut [f64], constraints: &mut [f64]) {
+        let mut all = [0.0; 3];
+        self.0.evaluate(x, &mut all, constraints);
+        objectives[0] = all[1];
+    }
+}
+
+/// The lightest design of `problem`'s space whose weighted roll reduction
+/// (by standard deviation) reaches `target`, every other constraint of the
+/// problem holding — the precession limit among them. The search runs at
+/// the problem's fidelity; the design found is assessed again in the time
+/// domain ([`Sizing::verified`]).
+///
+/// ```no_run
+/// use gyrostab_design::{size, presets, DesignSpace, Fidelity, SizingSettings, StabiliserProblem};
+/// let reference = presets::jh750_reference_design();
+/// let problem = StabiliserProblem::builder()
+///     .vessel(&gyrostab_hydro::presets::jh750_stand_in())
+///     .frame_inertia(presets::JH750_FRAME_INERTIA)
+///     .seas(presets::table1_seas()?)
+///     .reference(reference)
+///     .space(presets::jh750_full_space().build()?)
+///     .fidelity(Fidelity::FrequencyDomain)
+///     .build()?;
+/// let sizing = size(&problem, 0.6, SizingSettings::default())?;
+/// assert!(sizing.design.reduction >= 0.6);
+/// # Ok::<(), gyrostab_design::DesignError>(())
+/// ```
+///
+/// # Errors
+/// [`DesignError::InvalidSetting`] for a target outside (0, 1),
+/// [`DesignError::NoFeasibleDesign`] if no design met every constraint,
+/// and the optimiser's errors.
+pub fn size(problem: &StabiliserProblem, target: f64, settings: SizingSettings) -> Result<Sizing> {
+    if !(target > 0.0 && target < 1.0) {
+        return Err(DesignError::InvalidSetting {
+            field: "target_reduction",
+            value: target,
+            expected: "a fraction between 0 and 1",
+        });
+    }
+    let constrained = problem.with_reduction_range(Some(target), None)?;
+    let solver = Bfo::builder()
+        .population(settings.population)
+        .tumble(Tumble::Differential {
+            line_probability: 0.3,
+        })
+        .moves(MoveRule::Greedy)
+        .step(StepSize::LinearDecreasing {
+            start: 0.05,
+            end: 1e-4,
+        })
+        .lifetime(Lifetime::BudgetShare)
+        .max_evaluations(settings.evaluations)
+        .build()?;
+    let objective = LightestRotor(&constrained);
+    #[cfg(feature = "rayon")]
+    let result = solver.run_parallel(&objective, settings.seed)?;
+    #[cfg(not(feature = "rayon"))]
+    let result = solver.run(&objective, settings.seed)?;
+    if !result.best.feasible() {
+        return Err(DesignError::NoFeasibleDesign {
+            violation: result.best.violation,
+        });
+    }
+    let design = constrained.space().decode(&result.best.x);
+    let assessed = constrained.assess(&design)?;
+    let verified = if constrained.fidelity() == Fidelity::TimeDomain {
+        assessed.clone()
+    } else {
+        constrained
+            .with_fidelity(Fidelity::TimeDomain)
+            .assess(&design)?
+    };
+    let displacement_mass = problem.displacement_mass();
+    Ok(Sizing {
+        target,
+        design: assessed,
+        verified,
+        displacement_mass,
+        rule_of_thumb: RULE_OF_THUMB.map(|per_kg| per_kg * displacement_mass),
+        evaluations: result.evaluations,
+    })
+}

@@ -1,0 +1,386 @@
+//! A design study: the paper's two ways to decide on one problem — the
+//! ideal-point compromise (eq. 47–48) and the Pareto front — with every
+//! reported design assessed again in the time domain.
+
+use gyrostab_bfo::{
+    Bfo, Control, Generation, IdealPointMethod, Lifetime, MoveRule, ParetoBfo, StepSize, Tumble,
+    Weights,
+};
+
+use crate::assessment::Assessment;
+use crate::error::{DesignError, Result};
+use crate::problem::{Fidelity, StabiliserProblem};
+
+/// Which part of a study is running.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// Minimising objective `objective` alone, for the ideal point.
+    IdealPoint {
+        /// The objective's index.
+        objective: usize,
+    },
+    /// Minimising the weighted distance to the ideal point (eq. 48).
+    Compromise,
+    /// The multi-objective run for the Pareto front.
+    Front,
+}
+
+/// What a study's observer sees after every generation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// The stage running.
+    pub stage: Stage,
+    /// Evaluations spent so far in the whole study.
+    pub evaluations: usize,
+    /// The study's whole budget of evaluations.
+    pub budget: usize,
+    /// The best value of the running single-objective stage.
+    pub best: Option<f64>,
+}
+
+/// One point of the convergence curve of the compromise run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConvergencePoint {
+    /// Evaluations spent in the compromise run.
+    pub evaluations: usize,
+    /// The best weighted distance to the ideal point so far (eq. 48).
+    pub distance: f64,
+}
+
+/// The outcome of a study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyResult {
+    /// The ideal point: each objective's optimum alone.
+    pub ideal: [f64; 3],
+    /// The reference design, assessed as the problem assesses.
+    pub initial: Assessment,
+    /// Its weighted distance to the ideal point: the paper's Table 2
+    /// "fitness" of the initial parameters.
+    pub initial_distance: f64,
+    /// The compromise of eq. 48.
+    pub compromise: Assessment,
+    /// Its weighted distance to the ideal point.
+    pub compromise_distance: f64,
+    /// The reference and the compromise assessed in the time domain (the
+    /// same as above when the problem is assessed in the time domain).
+    pub verified: [Assessment; 2],
+    /// The Pareto front: archive points feasible as assessed and, when the
+    /// problem screens in the frequency domain, in the time domain too;
+    /// sorted by mass.
+    pub front: Vec<Assessment>,
+    /// The front's points, assessed in the time domain (the same as
+    /// `front` for a time-domain problem).
+    pub front_verified: Vec<Assessment>,
+    /// Archive points left out of the front because their time-domain
+    /// check failed a constraint.
+    pub front_rejected: usize,
+    /// Best distance against evaluations in the compromise run.
+    pub convergence: Vec<ConvergencePoint>,
+    /// Evaluations of the problem in the whole study.
+    pub evaluations: usize,
+    /// Evaluations that could not be simulated (counted infeasible).
+    pub invalid_evaluations: usize,
+}
+
+/// The study's settings: the BFO colony and budget of each run, the
+/// weights of eq. 48 and the seed. The defaults follow `docs/bfo.md`'s
+/// advice for smooth engineering problems (differential tumbles, greedy
+/// moves, a step shrinking from 5 % to 0.01 % of the box, lifetimes cut to
+/// the budget).
+///
+/// ```no_run
+/// use gyrostab_design::DesignStudy;
+/// let study = DesignStudy::builder().evaluations_per_run(400).front_evaluations(800).seed(3).build()?;
+/// assert_eq!(study.budget(), 4 * 400 + 800);
+/// # Ok::<(), gyrostab_design::DesignError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignStudy {
+    solver: Bfo,
+    pareto: ParetoBfo,
+    weights: Weights,
+    evaluations_per_run: usize,
+    front_evaluations: usize,
+    seed: u64,
+    parallel: bool,
+}
+
+/// Settings of a [`DesignStudy`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignStudyBuilder {
+    population: usize,
+    evaluations_per_run: usize,
+    front_evaluations: usize,
+    archive: usize,
+    weights: Vec<f64>,
+    seed: u64,
+    parallel: bool,
+}
+
+impl Default for DesignStudyBuilder {
+    fn default() -> Self {
+        Self {
+            population: 16,
+            evaluations_per_run: 600,
+            front_evaluations: 1200,
+            archive: 40,
+            weights: vec![0.6, 0.2, 0.2],
+            seed: 1,
+            parallel: true,
+        }
+    }
+}
+
+impl DesignStudyBuilder {
+    /// Bacteria in each colony (default 16).
+    pub fn population(mut self, population: usize) -> Self {
+        self.population = population;
+        self
+    }
+
+    /// Evaluations of each single-objective run: the three ideal-point
+    /// runs and the compromise (default 600).
+    pub fn evaluations_per_run(mut self, evaluations: usize) -> Self {
+        self.evaluations_per_run = evaluations;
+        self
+    }
+
+    /// Evaluations of the Pareto run (default 1200; 0 skips the front).
+    pub fn front_evaluations(mut self, evaluations: usize) -> Self {
+        self.front_evaluations = evaluations;
+        self
+    }
+
+    /// Capacity of the Pareto archive (default 40).
+    pub fn archive(mut self, capacity: usize) -> Self {
+        self.archive = capacity;
+        self
+    }
+
+    /// The weights α of eq. 48 on (1 − S, mass, speed), summing to 1
+    /// (default 0.6, 0.2, 0.2).
+    pub fn weights(mut self, weights: [f64; 3]) -> Self {
+        self.weights = weights.to_vec();
+        self
+    }
+
+    /// The optimiser's seed (default 1).
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// Evaluate each colony stage on rayon's thread pool when the crate's
+    /// `rayon` feature is on (default true; the result is the same).
+    pub fn parallel(mut self, parallel: bool) -> Self {
+        self.parallel = parallel;
+        self
+    }
+
+    /// Checks the settings.
+    ///
+    /// # Errors
+    /// [`DesignError::Bfo`] for a colony or budget the optimiser refuses,
+    /// or weights that are negative or do not sum to 1.
+    pub fn build(self) -> Result<DesignStudy> {
+        let solver = Bfo::builder()
+            .population(self.population)
+            .tumble(Tumble::Differential {
+                line_probability: 0.3,
+            })
+            .moves(MoveRule::Greedy)
+            .step(StepSize::LinearDecreasing {
+                start: 0.05,
+                end: 1e-4,
+            })
+            .lifetime(Lifetime::BudgetShare)
+            .max_evaluations(self.evaluations_per_run)
+            .build()?;
+        let pareto = ParetoBfo::builder()
+            .population(self.population)
+            .tumble(Tumble::Differential {
+                line_probability: 0.3,
+            })
+            .lifetime(Lifetime::BudgetShare)
+            // A skipped front (0) still needs a valid, unused budget.
+            .max_evaluations(self.front_evaluations.max(self.population))
+            .archive_capacity(self.archive)
+            .build()?;
+        Ok(DesignStudy {
+            solver,
+            pareto,
+            weights: Weights::new(self.weights)?,
+            evaluations_per_run: self.evaluations_per_run,
+            front_evaluations: self.front_evaluations,
+            seed: self.seed,
+            parallel: self.parallel,
+        })
+    }
+}
+
+impl DesignStudy {
+    /// Settings with their defaults.
+    pub fn builder() -> DesignStudyBuilder {
+        DesignStudyBuilder::default()
+    }
+
+    /// The whole budget of evaluations: four single-objective runs and
+    /// the front's.
+    pub fn budget(&self) -> usize {
+        4 * self.evaluations_per_run + self.front_evaluations
+    }
+
+    /// Runs the study on `problem`, calling `observer` after every
+    /// generation.
+    ///
+    /// # Errors
+    /// [`DesignError::NoFeasibleDesign`] if the compromise breaks a
+    /// constraint, the optimiser's errors, and those of assessing the
+    /// reported designs.
+    pub fn run(
+        &self,
+        problem: &StabiliserProblem,
+        observer: &mut dyn FnMut(&Progress),
+    ) -> Result<StudyResult> {
+        let budget = self.budget();
+        let method = IdealPointMethod::new(self.solver.clone(), self.weights.clone());
+        let mut run_index = 0usize;
+        let mut spent_before_run = 0usize;
+        let mut last_in_run = 0usize;
+        let mut convergence = Vec::new();
+        let mut watch = |generation: &Generation<'_>| {
+            if generation.index == 1 && last_in_run > 0 {
+                run_index += 1;
+                spent_before_run += last_in_run;
+            }
+            last_in_run = generation.evaluations;
+            let stage = if run_index < 3 {
+                Stage::IdealPoint {
+                    objective: run_index,
+                }
+            } else {
+                Stage::Compromise
+            };
+            if stage == Stage::Compromise
+                && let Some(best) = generation.best
+                && best.feasible()
+            {
+                convergence.push(ConvergencePoint {
+                    evaluations: generation.evaluations,
+                    distance: best.value(),
+                });
+            }
+            observer(&Progress {
+                stage,
+                evaluations: spent_before_run + generation.evaluations,
+                budget,
+                best: generation.best_value(),
+            });
+            Control::Continue
+        };
+        let outcome = self.ideal_point(&method, problem, &mut watch)?;
+        let spent = outcome.evaluations;
+        let invalid = outcome.invalid_evaluations;
+        if !outcome.compromise.feasible() {
+            return Err(DesignError::NoFeasibleDesign {
+                violation: outcome.compromise.violation,
+            });
+        }
+        let ideal = [outcome.ideal[0], outcome.ideal[1], outcome.ideal[2]];
+        let distance = |objectives: &[f64; 3]| -> f64 {
+            objectives
+                .iter()
+                .zip(&ideal)
+                .zip(self.weights.as_slice())
+                .map(|((f, f_star), alpha)| alpha * (f - f_star) * (f - f_star))
+                .sum::<f64>()
+                .sqrt()
+        };
+        let space = problem.space();
+        let initial = problem.assess(problem.reference())?;
+        let compromise = problem.assess(&space.decode(&outcome.compromise.x))?;
+        let verify = |assessment: &Assessment| -> Result<Assessment> {
+            if problem.fidelity() == Fidelity::TimeDomain {
+                Ok(assessment.clone())
+            } else {
+                problem
+                    .with_fidelity(Fidelity::TimeDomain)
+                    .assess(&assessment.design)
+            }
+        };
+        let verified = [verify(&initial)?, verify(&compromise)?];
+
+        let (mut front, mut front_verified, mut rejected) = (Vec::new(), Vec::new(), 0);
+        let (mut front_spent, mut front_invalid) = (0, 0);
+        if self.front_evaluations > 0 {
+            let mut watch_front = |generation: &Generation<'_>| {
+                observer(&Progress {
+                    stage: Stage::Front,
+                    evaluations: spent + generation.evaluations,
+                    budget,
+                    best: None,
+                });
+                Control::Continue
+            };
+            let archive = self.front(problem, &mut watch_front)?;
+            front_spent = archive.evaluations;
+            front_invalid = archive.invalid_evaluations;
+            let mut pairs = Vec::new();
+            for solution in archive.archive.iter().filter(|s| s.feasible()) {
+                let assessed = problem.assess(&space.decode(&solution.x))?;
+                let checked = verify(&assessed)?;
+                if assessed.feasible() && checked.feasible() {
+                    pairs.push((assessed, checked));
+                } else {
+                    rejected += 1;
+                }
+            }
+            pairs.sort_by(|a, b| a.0.total_mass.total_cmp(&b.0.total_mass));
+            for (assessed, checked) in pairs {
+                front.push(assessed);
+                front_verified.push(checked);
+            }
+        }
+        Ok(StudyResult {
+            ideal,
+            initial_distance: distance(&initial.objectives),
+            compromise_distance: distance(&compromise.objectives),
+            initial,
+            compromise,
+            verified,
+            front,
+            front_verified,
+            front_rejected: rejected,
+            convergence,
+            evaluations: spent + front_spent,
+            invalid_evaluations: invalid + front_invalid,
+        })
+    }
+
+    fn ideal_point(
+        &self,
+        method: &IdealPointMethod,
+        problem: &StabiliserProblem,
+        watch: &mut dyn FnMut(&Generation<'_>) -> Control,
+    ) -> Result<gyrostab_bfo::IdealPointResult> {
+        #[cfg(feature = "rayon")]
+        if self.parallel {
+            return Ok(method.run_parallel_observed(problem, self.seed, &mut &mut *watch)?);
+        }
+        let _ = self.parallel;
+        Ok(method.run_observed(problem, self.seed, &mut &mut *watch)?)
+    }
+
+    fn front(
+        &self,
+        problem: &StabiliserProblem,
+        watch: &mut dyn FnMut(&Generation<'_>) -> Control,
+    ) -> Result<gyrostab_bfo::ParetoResult> {
+        let seed = self.seed ^ 0xF0F0_F0F0_0000_0001;
+        #[cfg(feature = "rayon")]
+        if self.parallel {
+            return Ok(self.pareto.run_parallel_observed(problem, seed, &mut &mut *watch)?);
+        }
+        Ok(self.pareto.run_observed(problem, seed, &mut &mut *watch)?)
+    }
+}
