@@ -106,6 +106,26 @@ fn rk4_step<const N: usize>(
     Ok(y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
 }
 
+/// [`rk4_step`] with the unchecked right-hand side, written out without a
+/// closure so that the compiler inlines every stage into the integration
+/// loop (a closure called three times is often kept out of line, and its
+/// call and spills then cost as much as a small right-hand side). The same
+/// operations in the same order: the same result bit for bit.
+#[inline(always)]
+fn rk4_step_unchecked<const N: usize, S: OdeSystem<N> + ?Sized>(
+    system: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+) -> SVector<f64, N> {
+    let half = 0.5 * h;
+    let k2 = unchecked(system, t + half, &(y + k1 * half));
+    let k3 = unchecked(system, t + half, &(y + k2 * half));
+    let k4 = unchecked(system, t + h, &(y + k3 * h));
+    y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
+}
+
 /// The right-hand side without the finiteness check, for the hot loop: a
 /// non-finite stage always makes the step's result non-finite, which is
 /// checked once per step.
@@ -190,9 +210,7 @@ impl Integrator for Rk4 {
             };
             let h = t_next - t;
             let k1 = unchecked(system, t, &y);
-            let y_next = rk4_step(t, &y, &k1, h, |time, state| {
-                Ok(unchecked(system, time, state))
-            })?;
+            let y_next = rk4_step_unchecked(system, t, &y, &k1, h);
             stats.rhs_evaluations += 4;
             if !y_next.iter().all(|v| v.is_finite()) {
                 return Err(diagnose(system, t, &y, h, &y_next));
