@@ -125,6 +125,8 @@ pub enum SamplingMethod {
 pub struct SampledWave {
     wave: IrregularWave,
     time_step: f64,
+    /// `1/Δt`, so that finding a grid index is a multiplication.
+    inverse_time_step: f64,
     elevation: Vec<f64>,
     slope: Vec<f64>,
     method: SamplingMethod,
@@ -160,6 +162,7 @@ impl SampledWave {
         Ok(Self {
             wave,
             time_step: dt,
+            inverse_time_step: 1.0 / dt,
             elevation,
             slope,
             method,
@@ -202,8 +205,11 @@ impl SampledWave {
     }
 
     /// The table index of `t`, if `t` is a grid point.
+    #[inline]
     fn index(&self, t: f64) -> Option<usize> {
-        let x = t / self.time_step;
+        // A multiplication by 1/Δt instead of a division: the two differ by
+        // an ulp of x, far inside the snap.
+        let x = t * self.inverse_time_step;
         // Nearest grid index by truncating x + ½ (a single conversion, where
         // `f64::round` is a library call on baseline x86-64); it differs from
         // rounding only at exact halves, which are never within the snap.
@@ -215,7 +221,9 @@ impl SampledWave {
     }
 }
 
+// Inlined: a simulation reads the table at every integrator stage.
 impl WaveExcitation for SampledWave {
+    #[inline]
     fn elevation(&self, t: f64) -> f64 {
         match self.index(t) {
             Some(n) => self.elevation[n],
@@ -223,6 +231,7 @@ impl WaveExcitation for SampledWave {
         }
     }
 
+    #[inline]
     fn slope(&self, t: f64) -> f64 {
         match self.index(t) {
             Some(n) => self.slope[n],
@@ -230,6 +239,7 @@ impl WaveExcitation for SampledWave {
         }
     }
 
+    #[inline]
     fn elevation_and_slope(&self, t: f64) -> (f64, f64) {
         match self.index(t) {
             Some(n) => (self.elevation[n], self.slope[n]),
