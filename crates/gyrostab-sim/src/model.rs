@@ -9,9 +9,10 @@
 //! (DESIGN.md's model; the roll equation from `gyrostab-hydro`, each
 //! precession equation and its torques from `gyrostab-gyro`.)
 
-use std::sync::Arc;
+use std::any::TypeId;
+use std::sync::{Arc, LazyLock};
 
-use gyrostab_gyro::{ControlInput, GyroUnit, PrecessionController};
+use gyrostab_gyro::{ControlInput, GyroUnit, Passive, PrecessionController};
 use gyrostab_hydro::RollModel;
 use gyrostab_ode::{OdeSystem, SVector};
 use gyrostab_sea::WaveExcitation;
@@ -21,6 +22,26 @@ use gyrostab_sea::WaveExcitation;
 /// shared between threads.
 #[derive(Clone)]
 pub struct SharedController(pub Arc<dyn PrecessionController + Send + Sync>);
+
+/// The one shared [`Passive`] controller: [`shared_unit`] hands it to every
+/// passive unit, so that a simulation can recognise passive units and run
+/// them without a dynamic call per stage.
+static PASSIVE: LazyLock<Arc<dyn PrecessionController + Send + Sync>> =
+    LazyLock::new(|| Arc::new(Passive));
+
+impl SharedController {
+    /// The passive controller (no active torque).
+    pub fn passive() -> Self {
+        SharedController(Arc::clone(&PASSIVE))
+    }
+
+    /// Whether this is [`SharedController::passive`] (a passive controller
+    /// wrapped by hand is not recognised; it still runs, through its
+    /// dynamic call).
+    pub fn is_passive(&self) -> bool {
+        Arc::ptr_eq(&self.0, &PASSIVE)
+    }
+}
 
 impl std::fmt::Debug for SharedController {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -43,19 +64,54 @@ pub fn shared_unit<C>(unit: GyroUnit<C>) -> Unit
 where
     C: PrecessionController + Clone + Send + Sync + 'static,
 {
-    let controller = SharedController(Arc::new(unit.controller().clone()));
+    let controller = if TypeId::of::<C>() == TypeId::of::<Passive>() {
+        SharedController::passive()
+    } else {
+        SharedController(Arc::new(unit.controller().clone()))
+    };
     unit.with_controller(controller)
 }
 
-/// The coupled right-hand side. `units.len()` must be `(N − 2) / 2`.
-pub(crate) struct CoupledModel<'a> {
-    pub(crate) roll: RollModel,
-    pub(crate) units: &'a [Unit],
-    pub(crate) sea: &'a dyn WaveExcitation,
+/// The units as passive units, if every one of them is passive: they then
+/// compute the same numbers without a dynamic call.
+pub(crate) fn as_passive(units: &[Unit]) -> Option<Vec<GyroUnit<Passive>>> {
+    units
+        .iter()
+        .map(|unit| {
+            unit.controller()
+                .is_passive()
+                .then(|| unit.clone().with_controller(Passive))
+        })
+        .collect()
 }
 
-impl<const N: usize> OdeSystem<N> for CoupledModel<'_> {
-    #[inline]
+/// The first unit of a counter-rotating pair that may be integrated folded
+/// ([`FoldedPair`]): two passive units, the second the exact
+/// [`counter_rotating`](GyroUnit::counter_rotating) twin of the first.
+/// Started together from rest (as every simulation starts its gyros), such a
+/// pair keeps β₂ = −β₁ exactly: every operation of the second unit's
+/// equation is the first's with the signs of its operands flipped, which
+/// IEEE arithmetic reproduces exactly.
+pub(crate) fn foldable_pair(units: &[Unit]) -> Option<GyroUnit<Passive>> {
+    match as_passive(units)?.as_slice() {
+        [first, second] if first.counter_rotating() == *second => Some(*first),
+        _ => None,
+    }
+}
+
+/// The coupled right-hand side. `units.len()` must be `(N − 2) / 2`.
+pub(crate) struct CoupledModel<'a, C, W: ?Sized> {
+    pub(crate) roll: RollModel,
+    pub(crate) units: &'a [GyroUnit<C>],
+    pub(crate) sea: &'a W,
+}
+
+impl<const N: usize, C, W> OdeSystem<N> for CoupledModel<'_, C, W>
+where
+    C: PrecessionController,
+    W: WaveExcitation + ?Sized,
+{
+    #[inline(always)]
     fn rhs(&self, t: f64, y: &SVector<f64, N>, dy: &mut SVector<f64, N>) {
         debug_assert_eq!(2 + 2 * self.units.len(), N);
         let (roll, roll_rate) = (y[0], y[1]);
@@ -69,5 +125,70 @@ impl<const N: usize> OdeSystem<N> for CoupledModel<'_> {
         }
         dy[0] = roll_rate;
         dy[1] = self.roll.roll_acceleration(roll, roll_rate, moment);
+    }
+}
+
+/// A counter-rotating pair folded into its first unit: states
+/// (φ, φ', β₁, β₁'), with β₂ = −β₁ implied (the seed paper's eq. 31 writes
+/// the pair this way, as 2·h0). The twin's roll torque equals the first
+/// unit's bit for bit, and it is added a second time in the same order as
+/// [`CoupledModel`] adds it, so the folded run is the unfolded one exactly.
+pub(crate) struct FoldedPair<'a, W: ?Sized> {
+    pub(crate) roll: RollModel,
+    pub(crate) unit: GyroUnit<Passive>,
+    pub(crate) sea: &'a W,
+}
+
+impl<W: WaveExcitation + ?Sized> OdeSystem<4> for FoldedPair<'_, W> {
+    // Inlined into the integrator's loop: the call and its spills cost as
+    // much as the arithmetic.
+    #[inline(always)]
+    fn rhs(&self, t: f64, y: &SVector<f64, 4>, dy: &mut SVector<f64, 4>) {
+        let (roll, roll_rate, beta, beta_rate) = (y[0], y[1], y[2], y[3]);
+        let mut moment = self.roll.wave_moment(self.sea.slope(t));
+        let (acceleration, roll_torque) = self.unit.coupling(roll_rate, beta, beta_rate, t);
+        moment += roll_torque;
+        moment += roll_torque;
+        dy[0] = roll_rate;
+        dy[1] = self.roll.roll_acceleration(roll, roll_rate, moment);
+        dy[2] = beta_rate;
+        dy[3] = acceleration;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gyrostab_gyro::presets::{jh750_stand_in_pair, jh750_stand_in_unit};
+    use gyrostab_gyro::{DoubleGyro, RateFeedback};
+
+    fn shared_pair<C>(pair: DoubleGyro<C>) -> Vec<Unit>
+    where
+        C: PrecessionController + Clone + Send + Sync + 'static,
+    {
+        pair.into_units().into_iter().map(shared_unit).collect()
+    }
+
+    #[test]
+    fn only_a_passive_counter_rotating_twin_pair_folds() {
+        let pair = shared_pair(jh750_stand_in_pair());
+        assert!(pair.iter().all(|unit| unit.controller().is_passive()));
+        assert_eq!(foldable_pair(&pair), Some(jh750_stand_in_unit()));
+        // Two units spinning the same way are no twins.
+        let same_sense = vec![shared_unit(jh750_stand_in_unit()); 2];
+        assert_eq!(foldable_pair(&same_sense), None);
+        // A twin with another damper is no twin either.
+        let mut detuned = pair.clone();
+        detuned[1] = detuned[1].clone().with_damping(61.0).unwrap();
+        assert_eq!(foldable_pair(&detuned), None);
+        // An active controller runs through the general path.
+        let active = shared_pair(DoubleGyro::new(
+            jh750_stand_in_unit().with_controller(RateFeedback::new(10.0, 50.0).unwrap()),
+        ));
+        assert!(as_passive(&active).is_none());
+        assert_eq!(foldable_pair(&active), None);
+        // One or three units: nothing to fold, but passive.
+        assert_eq!(foldable_pair(&pair[..1]), None);
+        assert_eq!(as_passive(&pair[..1]).map(|units| units.len()), Some(1));
     }
 }

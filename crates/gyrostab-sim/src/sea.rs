@@ -3,12 +3,32 @@
 
 use std::sync::Arc;
 
-use gyrostab_sea::{Calm, IrregularWave, RegularWave, Spectrum, WaveExcitation};
+use gyrostab_sea::{Calm, IrregularWave, RegularWave, SampledWave, Spectrum, WaveExcitation};
 
 use crate::error::{Result, SimError};
 
 /// A spectrum that can be shared between the threads of a Monte Carlo run.
 pub type SharedSpectrum = Arc<dyn Spectrum + Send + Sync>;
+
+/// The record a simulation's integrator reads: a table it can read
+/// directly, or any excitation behind a dynamic call.
+#[derive(Clone)]
+pub(crate) enum Record {
+    /// An irregular record tabulated at half the RK4 step.
+    Table(Arc<SampledWave>),
+    /// Anything else.
+    Other(Arc<dyn WaveExcitation>),
+}
+
+impl Record {
+    /// The record as a plain excitation.
+    pub(crate) fn excitation(&self) -> &dyn WaveExcitation {
+        match self {
+            Record::Table(table) => table.as_ref(),
+            Record::Other(record) => record.as_ref(),
+        }
+    }
+}
 
 /// An irregular sea: a spectrum and how to synthesise records of it.
 #[derive(Clone)]
@@ -92,14 +112,10 @@ impl Sea {
     /// fixed step `h`, an irregular record is tabulated every `h/2` (by one
     /// inverse FFT), so every RK4 stage reads the table; elsewhere it is
     /// summed exactly.
-    pub(crate) fn realise(
-        &self,
-        duration: f64,
-        fixed_step: Option<f64>,
-    ) -> Result<Arc<dyn WaveExcitation>> {
+    pub(crate) fn realise(&self, duration: f64, fixed_step: Option<f64>) -> Result<Record> {
         Ok(match self {
-            Sea::Calm => Arc::new(Calm),
-            Sea::Regular(wave) => Arc::new(*wave),
+            Sea::Calm => Record::Other(Arc::new(Calm)),
+            Sea::Regular(wave) => Record::Other(Arc::new(*wave)),
             Sea::Irregular(sea) => {
                 let builder = IrregularWave::builder(sea.spectrum.as_ref())
                     .seed(sea.seed)
@@ -107,11 +123,11 @@ impl Sea {
                     .components(sea.components)
                     .cutoff(sea.cutoff);
                 match fixed_step {
-                    Some(step) => Arc::new(builder.build_sampled(0.5 * step)?),
-                    None => Arc::new(builder.build()?),
+                    Some(step) => Record::Table(Arc::new(builder.build_sampled(0.5 * step)?)),
+                    None => Record::Other(Arc::new(builder.build()?)),
                 }
             }
-            Sea::Record(record) => Arc::clone(record),
+            Sea::Record(record) => Record::Other(Arc::clone(record)),
         })
     }
 }

@@ -1,21 +1,20 @@
 //! The simulation: a vessel, its gyro units and a sea, checked when built,
 //! run with the gyros on or off.
 
-use std::sync::Arc;
-
-use gyrostab_gyro::{DoubleGyro, GyroUnit, PrecessionController};
+use gyrostab_gyro::{DoubleGyro, GyroUnit, Passive, PrecessionController};
 use gyrostab_hydro::{RollModel, Vessel};
 use gyrostab_ode::{
-    Direction, DormandPrince, Event, Integrator, Output, Rk4, SVector, Stop, TimeSpan, ZeroCrossing,
+    Direction, DormandPrince, Event, Integrator, OdeSystem, Output, Rk4, SVector, Stop, TimeSpan,
+    ZeroCrossing,
 };
 use gyrostab_sea::WaveExcitation;
 
 use crate::error::{Result, SimError};
 use crate::frequency::LinearisedSystem;
 use crate::metrics::RollReduction;
-use crate::model::{CoupledModel, Unit, shared_unit};
+use crate::model::{CoupledModel, FoldedPair, Unit, as_passive, foldable_pair, shared_unit};
 use crate::result::{AxisTorque, Capsize, RunResult, TimeSeries, UnitSeries};
-use crate::sea::Sea;
+use crate::sea::{Record, Sea};
 use crate::stability::rk4_largest_stable_step;
 
 /// Most gyro units one simulation takes (the state has 2 + 2n components,
@@ -297,7 +296,7 @@ pub struct Simulation {
     roll: RollModel,
     units: Vec<Unit>,
     sea: Sea,
-    record: Arc<dyn WaveExcitation>,
+    record: Record,
     duration: f64,
     method: Method,
     output_interval: f64,
@@ -355,7 +354,7 @@ impl Simulation {
 
     /// The record the integrator reads.
     pub fn record(&self) -> &dyn WaveExcitation {
-        self.record.as_ref()
+        self.record.excitation()
     }
 
     /// Simulated time, s.
@@ -430,23 +429,130 @@ impl Simulation {
     }
 
     fn run_with(&self, units: &[Unit]) -> Result<RunResult> {
-        macro_rules! dispatch {
-            ($($count:literal => $states:literal),*) => {
-                match units.len() {
-                    $($count => self.integrate::<$states>(units),)*
-                    count => Err(SimError::TooManyUnits { count, max: MAX_UNITS }),
+        match self.method {
+            Method::Rk4 { step } => {
+                let rk4 = Rk4::new(step)?;
+                // Fast paths, each computing the same numbers as the general
+                // one: a counter-rotating pair folded into one unit (RK4
+                // only: an adaptive method's error norm would weigh the
+                // folded states differently and choose other steps), passive
+                // units without a dynamic call, the table read directly.
+                match (foldable_pair(units), &self.record) {
+                    (Some(unit), Record::Table(table)) => {
+                        self.run_folded(&rk4, unit, units, table.as_ref())
+                    }
+                    (Some(unit), Record::Other(record)) => {
+                        self.run_folded(&rk4, unit, units, record.as_ref())
+                    }
+                    (None, record) => match (as_passive(units), record) {
+                        (Some(passive), Record::Table(table)) => {
+                            self.run_units(&rk4, &passive, units, table.as_ref())
+                        }
+                        (Some(passive), Record::Other(record)) => {
+                            self.run_units(&rk4, &passive, units, record.as_ref())
+                        }
+                        (None, Record::Table(table)) => {
+                            self.run_units(&rk4, units, units, table.as_ref())
+                        }
+                        (None, Record::Other(record)) => {
+                            self.run_units(&rk4, units, units, record.as_ref())
+                        }
+                    },
                 }
-            };
+            }
+            Method::DormandPrince { rtol, atol } => {
+                let solver = DormandPrince::builder()
+                    .rtol(rtol)
+                    .atol(atol)
+                    .max_steps(10_000_000)
+                    .build()?;
+                self.run_units(&solver, units, units, self.record.excitation())
+            }
         }
-        dispatch!(0 => 2, 1 => 4, 2 => 6, 3 => 8, 4 => 10, 5 => 12, 6 => 14, 7 => 16, 8 => 18)
     }
 
-    fn integrate<const N: usize>(&self, units: &[Unit]) -> Result<RunResult> {
+    /// Runs `units` (the simulation's units, possibly as another controller
+    /// type computing the same torques), one state pair each.
+    fn run_units<I, C, W>(
+        &self,
+        integrator: &I,
+        units: &[GyroUnit<C>],
+        shared: &[Unit],
+        sea: &W,
+    ) -> Result<RunResult>
+    where
+        I: Integrator,
+        C: PrecessionController,
+        W: WaveExcitation + ?Sized,
+    {
         let model = CoupledModel {
             roll: self.roll,
             units,
-            sea: self.record.as_ref(),
+            sea,
         };
+        macro_rules! dispatch {
+            ($($count:literal => $states:literal),*) => {
+                match units.len() {
+                    $($count => self.integrate::<$states, _, _>(integrator, &model, units.len())?,)*
+                    count => return Err(SimError::TooManyUnits { count, max: MAX_UNITS }),
+                }
+            };
+        }
+        let (mut series, capsize) =
+            dispatch!(0 => 2, 1 => 4, 2 => 6, 3 => 8, 4 => 10, 5 => 12, 6 => 14, 7 => 16, 8 => 18);
+        self.derive_series(&mut series, units, sea);
+        Ok(self.finish(series, shared, capsize))
+    }
+
+    /// Runs a counter-rotating pair folded into its first unit
+    /// ([`FoldedPair`]) and reports both units, the twin's series mirrored:
+    /// β₂ = −β₁, β₂' = −β₁', the same roll torque and damper power, pitch
+    /// and yaw torques of opposite sign.
+    fn run_folded<W: WaveExcitation + ?Sized>(
+        &self,
+        rk4: &Rk4,
+        unit: GyroUnit<Passive>,
+        shared: &[Unit],
+        sea: &W,
+    ) -> Result<RunResult> {
+        let model = FoldedPair {
+            roll: self.roll,
+            unit,
+            sea,
+        };
+        let (mut series, capsize) = self.integrate::<4, _, _>(rk4, &model, 1)?;
+        self.derive_series(&mut series, std::slice::from_ref(&unit), sea);
+        let first = &series.units[0];
+        let twin = UnitSeries {
+            precession: first.precession.iter().map(|beta| -beta).collect(),
+            precession_rate: first.precession_rate.iter().map(|rate| -rate).collect(),
+            torque: first
+                .torque
+                .iter()
+                .map(|torque| AxisTorque {
+                    roll: torque.roll,
+                    pitch: -torque.pitch,
+                    yaw: -torque.yaw,
+                })
+                .collect(),
+            damper_power: first.damper_power.clone(),
+        };
+        series.units.push(twin);
+        Ok(self.finish(series, shared, capsize))
+    }
+
+    /// Integrates `model` and records time, roll, roll rate and the
+    /// precession states of its first `units` units on the output grid.
+    fn integrate<const N: usize, I, M>(
+        &self,
+        integrator: &I,
+        model: &M,
+        units: usize,
+    ) -> Result<(TimeSeries, Option<Capsize>)>
+    where
+        I: Integrator,
+        M: OdeSystem<N>,
+    {
         let span = TimeSpan::new(0.0, self.duration)?;
         let output = Output::grid(self.output_interval)?;
         let mut y0 = SVector::<f64, N>::zeros();
@@ -455,46 +561,30 @@ impl Simulation {
         let points = (self.duration / self.output_interval) as usize + 2;
         let mut series = TimeSeries {
             time: Vec::with_capacity(points),
-            wave_slope: Vec::with_capacity(points),
-            wave_moment: Vec::with_capacity(points),
+            wave_slope: Vec::new(),
+            wave_moment: Vec::new(),
             roll: Vec::with_capacity(points),
             roll_rate: Vec::with_capacity(points),
-            units: units
-                .iter()
+            units: (0..units)
                 .map(|_| UnitSeries {
                     precession: Vec::with_capacity(points),
                     precession_rate: Vec::with_capacity(points),
-                    torque: Vec::with_capacity(points),
-                    damper_power: Vec::with_capacity(points),
+                    torque: Vec::new(),
+                    damper_power: Vec::new(),
                 })
                 .collect(),
-            total_torque: Vec::with_capacity(points),
+            total_torque: Vec::new(),
         };
+        // Only the states during the run; everything derived from them is
+        // computed after it, in plain loops.
         let mut record = |t: f64, y: &SVector<f64, N>| {
-            let slope = self.record.slope(t);
             series.time.push(t);
-            series.wave_slope.push(slope);
-            series.wave_moment.push(self.roll.wave_moment(slope));
             series.roll.push(y[0]);
             series.roll_rate.push(y[1]);
-            let mut total = AxisTorque::default();
-            for (index, (unit, unit_series)) in units.iter().zip(&mut series.units).enumerate() {
-                let (beta, beta_rate) = (y[2 + 2 * index], y[3 + 2 * index]);
-                let torque = unit.hull_torque(y[1], beta, beta_rate, t);
-                unit_series.precession.push(beta);
-                unit_series.precession_rate.push(beta_rate);
-                unit_series.damper_power.push(unit.damper_power(beta_rate));
-                let torque = AxisTorque {
-                    roll: torque.roll,
-                    pitch: torque.pitch,
-                    yaw: torque.yaw,
-                };
-                total.roll += torque.roll;
-                total.pitch += torque.pitch;
-                total.yaw += torque.yaw;
-                unit_series.torque.push(torque);
+            for (index, unit_series) in series.units.iter_mut().enumerate() {
+                unit_series.precession.push(y[2 + 2 * index]);
+                unit_series.precession_rate.push(y[3 + 2 * index]);
             }
-            series.total_torque.push(total);
         };
         let capsize_event = self.capsize_angle.map(|angle| {
             ZeroCrossing::new(move |_t, y: &SVector<f64, N>| y[0].abs() - angle)
@@ -505,17 +595,7 @@ impl Simulation {
             .map(|event| event as &dyn Event<N>)
             .into_iter()
             .collect();
-        let outcome = match self.method {
-            Method::Rk4 { step } => {
-                Rk4::new(step)?.integrate(&model, span, y0, output, &mut record, &events)?
-            }
-            Method::DormandPrince { rtol, atol } => DormandPrince::builder()
-                .rtol(rtol)
-                .atol(atol)
-                .max_steps(10_000_000)
-                .build()?
-                .integrate(&model, span, y0, output, &mut record, &events)?,
-        };
+        let outcome = integrator.integrate(model, span, y0, output, &mut record, &events)?;
         let capsize = match (outcome.stop, self.capsize_angle) {
             (Stop::TerminalEvent { .. }, Some(angle)) => Some(Capsize {
                 time: outcome.t,
@@ -523,15 +603,73 @@ impl Simulation {
             }),
             _ => None,
         };
+        Ok((series, capsize))
+    }
+
+    /// Fills in what follows from the recorded states: the wave slope and
+    /// moment, and each unit's hull torque and damper power.
+    fn derive_series<C, W>(&self, series: &mut TimeSeries, units: &[GyroUnit<C>], sea: &W)
+    where
+        C: PrecessionController,
+        W: WaveExcitation + ?Sized,
+    {
+        series.wave_slope = series.time.iter().map(|&t| sea.slope(t)).collect();
+        series.wave_moment = series
+            .wave_slope
+            .iter()
+            .map(|&slope| self.roll.wave_moment(slope))
+            .collect();
+        for (unit, unit_series) in units.iter().zip(&mut series.units) {
+            unit_series.torque = series
+                .time
+                .iter()
+                .zip(&series.roll_rate)
+                .zip(
+                    unit_series
+                        .precession
+                        .iter()
+                        .zip(&unit_series.precession_rate),
+                )
+                .map(|((&t, &roll_rate), (&beta, &beta_rate))| {
+                    let torque = unit.hull_torque(roll_rate, beta, beta_rate, t);
+                    AxisTorque {
+                        roll: torque.roll,
+                        pitch: torque.pitch,
+                        yaw: torque.yaw,
+                    }
+                })
+                .collect();
+            unit_series.damper_power = unit_series
+                .precession_rate
+                .iter()
+                .map(|&rate| unit.damper_power(rate))
+                .collect();
+        }
+    }
+
+    /// Sums the units' torques and computes the metrics.
+    fn finish(
+        &self,
+        mut series: TimeSeries,
+        units: &[Unit],
+        capsize: Option<Capsize>,
+    ) -> RunResult {
+        series.total_torque = (0..series.time.len())
+            .map(|k| {
+                let mut total = AxisTorque::default();
+                for unit_series in &series.units {
+                    let torque = unit_series.torque[k];
+                    total.roll += torque.roll;
+                    total.pitch += torque.pitch;
+                    total.yaw += torque.yaw;
+                }
+                total
+            })
+            .collect();
         let stops: Vec<Option<f64>> = units
             .iter()
             .map(|unit| unit.end_stops().map(|stops| stops.max_angle()))
             .collect();
-        Ok(RunResult::from_series(
-            series,
-            &stops,
-            self.output_interval,
-            capsize,
-        ))
+        RunResult::from_series(series, &stops, self.output_interval, capsize)
     }
 }

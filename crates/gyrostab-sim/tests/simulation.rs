@@ -1,10 +1,11 @@
 //! The coupled simulation against conservation laws, the layers it is made
 //! of, and its own promises (determinism, typed refusals, capsize events).
 
-use gyrostab_gyro::{DoubleGyro, GyroUnit, presets::jh750_stand_in_pair, rpm_to_rad_per_s};
+use gyrostab_gyro::presets::{jh750_stand_in_pair, jh750_stand_in_unit};
+use gyrostab_gyro::{DoubleGyro, GyroUnit, Passive, rpm_to_rad_per_s};
 use gyrostab_hydro::{RestoringLaw, Vessel, presets::jh750_stand_in};
 use gyrostab_sea::{Jonswap, RegularWave};
-use gyrostab_sim::{Sea, SimError, Simulation};
+use gyrostab_sim::{Sea, SharedController, SimError, Simulation};
 
 /// The stand-in vessel's particulars with another damping ratio and
 /// righting arm law.
@@ -273,4 +274,76 @@ fn bad_settings_are_typed_errors() {
         stand_in_in(Sea::Calm).with_seed(3),
         Err(SimError::NotIrregular)
     ));
+}
+
+/// The units of `simulation` with each controller wrapped by hand: the
+/// simulation no longer recognises them as passive, so it integrates every
+/// unit through the general path (no folded pair, dynamic controller calls).
+fn unrecognised_passive(simulation: &Simulation) -> Simulation {
+    let units = simulation
+        .units()
+        .iter()
+        .map(|unit| {
+            let wrapped = SharedController(std::sync::Arc::new(Passive));
+            assert!(!wrapped.is_passive());
+            unit.clone().with_controller(wrapped)
+        })
+        .collect();
+    simulation.with_units(units).unwrap()
+}
+
+#[test]
+fn folded_pair_is_the_unfolded_run_exactly() {
+    // A mild sea and one that drives the gimbals onto their stops.
+    for hs in [0.5, 3.2] {
+        let folded = stand_in_in(Sea::irregular(
+            Jonswap::new(hs, 3.0, 3.3).unwrap(),
+            5,
+            256,
+            8.0,
+        ));
+        let unfolded = unrecognised_passive(&folded);
+        let (a, b) = (folded.run().unwrap(), unfolded.run().unwrap());
+        // Every series (both units' β, β', torques and damper power, the
+        // total torque) and every metric, exactly.
+        assert_eq!(a.series, b.series, "Hs {hs}");
+        assert_eq!(a.metrics, b.metrics, "Hs {hs}");
+        let roll_bits = |run: &gyrostab_sim::RunResult| -> Vec<u64> {
+            run.series.roll.iter().map(|v| v.to_bits()).collect()
+        };
+        assert_eq!(roll_bits(&a), roll_bits(&b));
+        // The runs are not trivial: the twins precess in opposite senses,
+        // and in the rough sea they reach their stops.
+        let (first, twin) = (&a.series.units[0], &a.series.units[1]);
+        assert!(a.metrics.max_precession > 0.3);
+        assert!(
+            first
+                .precession
+                .iter()
+                .zip(&twin.precession)
+                .all(|(b1, b2)| (b1 + b2).abs() <= 0.0)
+        );
+        if hs > 3.0 {
+            assert!(a.metrics.precession[0].time_on_stops > 0.0);
+        }
+    }
+}
+
+#[test]
+fn passive_fast_path_is_the_general_path_exactly() {
+    // One unit and three units: no pair to fold, passive units without a
+    // dynamic call against the same units behind one.
+    let sea = Sea::irregular(Jonswap::new(1.9, 3.0, 3.3).unwrap(), 2, 256, 8.0);
+    for count in [1, 3] {
+        let mut builder = Simulation::builder()
+            .vessel(&jh750_stand_in())
+            .sea(sea.clone())
+            .duration(60.0);
+        for _ in 0..count {
+            builder = builder.unit(jh750_stand_in_unit());
+        }
+        let fast = builder.build().unwrap();
+        let general = unrecognised_passive(&fast);
+        assert_eq!(fast.run().unwrap(), general.run().unwrap(), "{count} units");
+    }
 }
