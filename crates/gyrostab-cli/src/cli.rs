@@ -26,6 +26,13 @@ pub enum Command {
     Sweep(SweepArgs),
     /// A wave spectrum's moments and periods, and a plot.
     Spectrum(SpectrumArgs),
+    /// Optimise the stabiliser (rotor geometry, speed, precession damping)
+    /// for a vessel and its design seas: the paper's Table 2, the chosen
+    /// design and the Pareto front.
+    Optimize(OptimizeArgs),
+    /// The lightest rotor that reaches a target roll reduction, beside the
+    /// rule of thumb of commercial units.
+    Size(SizeArgs),
 }
 
 /// How results are printed.
@@ -149,6 +156,51 @@ pub struct SpectrumArgs {
     /// Write no plot.
     #[arg(long)]
     pub no_plots: bool,
+}
+
+/// `gyrostab optimize`.
+#[derive(Debug, Clone, Args)]
+pub struct OptimizeArgs {
+    /// The design file (TOML); the built-in case without one.
+    #[arg(long, short, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// How results are printed (`--csv DIR`: the front and the
+    /// convergence curve as CSV).
+    #[command(flatten)]
+    pub report: ReportArgs,
+    /// Folder for the plots (PNG and SVG).
+    #[arg(long, value_name = "DIR", default_value = "out/optimize")]
+    pub out: PathBuf,
+    /// Write no plots.
+    #[arg(long)]
+    pub no_plots: bool,
+    /// The optimiser's seed, replacing the file's.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Evaluations of each single-objective run, replacing the file's.
+    #[arg(long, value_name = "N")]
+    pub evaluations: Option<usize>,
+}
+
+/// `gyrostab size`.
+#[derive(Debug, Clone, Args)]
+pub struct SizeArgs {
+    /// The design file (TOML); the built-in case without one (searched in
+    /// the frequency domain unless the file sets `fidelity`).
+    #[arg(long, short, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// The roll reduction by std to reach, a fraction.
+    #[arg(long, value_name = "FRACTION", default_value_t = 0.5)]
+    pub target: f64,
+    /// Print one JSON document on standard output instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    /// The optimiser's seed, replacing the file's.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Evaluations of the search (default 1500).
+    #[arg(long, value_name = "N")]
+    pub evaluations: Option<usize>,
 }
 
 #[cfg(test)]

@@ -6,6 +6,8 @@
 //! gyrostab simulate [--config FILE.toml]  # one scenario, gyros off and on
 //! gyrostab sweep --sea-states 1,2,3,4,5 [--rpm LIST] [--damping LIST] [--seeds N]
 //! gyrostab spectrum [--sea-state N | --hs M --tp S [--gamma G]]
+//! gyrostab optimize [--config FILE.toml]  # the stabiliser design study (the paper's Table 2)
+//! gyrostab size [--target FRACTION]       # the lightest rotor reaching a roll reduction
 //! ```
 //!
 //! Every command prints a table, or with `--json` one JSON document on
@@ -17,6 +19,8 @@
 //!
 //! The crate is the binary and the modules it is made of, one idea each:
 //! the scenario file ([`config`], [`location`] of its keys, [`presets`]),
+//! the design file of `optimize` and `size` ([`design_config`]) and what
+//! they report of a design ([`design_report`]),
 //! its resolution into a checked [`scenario`] and its [`seas`], the
 //! reported [`summary`] of a run, the [`paper`]'s published figures, the
 //! [`report`] tables and CSV, [`plot`]s and the commands' [`figures`],
@@ -42,6 +46,8 @@
 pub mod cli;
 pub mod commands;
 pub mod config;
+pub mod design_config;
+pub mod design_report;
 pub mod error;
 pub mod figures;
 pub mod location;
@@ -99,6 +105,8 @@ pub fn execute(command: &Command) -> Result<(), CliError> {
         Command::Simulate(args) => commands::simulate::run(args)?,
         Command::Sweep(args) => commands::sweep::run(args)?,
         Command::Spectrum(args) => commands::spectrum::run(args)?,
+        Command::Optimize(args) => commands::optimize::run(args)?,
+        Command::Size(args) => commands::size::run(args)?,
     };
     files.write()?;
     let mut out = std::io::stdout().lock();

@@ -28,19 +28,32 @@ pub fn position(source: &str, offset: usize) -> Position {
 /// document does not parse or holds no such key.
 pub fn key_span(source: &str, path: &[&str]) -> Option<Range<usize>> {
     let document = DeTable::parse(source).ok()?;
-    let mut table = document.get_ref();
-    let mut found = None;
-    for (depth, part) in path.iter().enumerate() {
-        let (key, value) = table.iter().find(|(key, _)| key.get_ref() == part)?;
-        found = Some(key.span());
-        if depth + 1 < path.len() {
-            table = match value.get_ref() {
-                DeValue::Table(inner) => inner,
-                _ => return None,
-            };
-        }
+    key_span_in(document.get_ref(), path)
+}
+
+fn key_span_in(table: &DeTable<'_>, path: &[&str]) -> Option<Range<usize>> {
+    let (first, rest) = path.split_first()?;
+    let (key, value) = table.iter().find(|(key, _)| key.get_ref() == first)?;
+    if rest.is_empty() {
+        return Some(key.span());
     }
-    found
+    match value.get_ref() {
+        DeValue::Table(inner) => key_span_in(inner, rest),
+        // An array of tables (`[[seas]]`): the next part is the element's
+        // index, counted from 0.
+        DeValue::Array(items) => {
+            let (index, rest) = rest.split_first()?;
+            let item = items.get(index.parse::<usize>().ok()?)?;
+            if rest.is_empty() {
+                return Some(item.span());
+            }
+            match item.get_ref() {
+                DeValue::Table(inner) => key_span_in(inner, rest),
+                _ => None,
+            }
+        }
+        _ => None,
+    }
 }
 
 /// The position of the longest prefix of `path` present in `source`: the
@@ -74,6 +87,20 @@ fn find_key(table: &DeTable<'_>, offset: usize, path: &mut Vec<String>) {
                 path.extend(inner_path);
                 return;
             }
+        } else if let DeValue::Array(items) = value.get_ref()
+            && let Some((index, inner)) = items.iter().enumerate().find_map(|(index, item)| {
+                let DeValue::Table(inner) = item.get_ref() else {
+                    return None;
+                };
+                let mut inner_path = Vec::new();
+                find_key(inner, offset, &mut inner_path);
+                (!inner_path.is_empty()).then_some((index, inner_path))
+            })
+        {
+            path.push(key.get_ref().to_string());
+            path.push(index.to_string());
+            path.extend(inner);
+            return;
         } else if contains(key, offset) || contains(value, offset) {
             path.push(key.get_ref().to_string());
             return;
@@ -124,6 +151,23 @@ mod tests {
             locate(DOCUMENT, &["vessel", "beam_m"]),
             Position { line: 1, column: 1 }
         );
+    }
+
+    #[test]
+    fn keys_in_an_array_of_tables_are_found_by_index() {
+        let document =
+            "units = 2\n\n[[seas]]\nname = \"a\"\n\n[[seas]]\nname = \"b\"\nweight = -1\n";
+        let at = |path: &[&str]| locate(document, path);
+        assert_eq!(
+            at(&["seas", "1", "weight"]),
+            Position { line: 8, column: 1 }
+        );
+        assert_eq!(at(&["seas", "0", "name"]), Position { line: 4, column: 1 });
+        // An absent key of the second element falls back to that element.
+        assert_eq!(at(&["seas", "1", "seed"]).line, 6);
+        assert_eq!(key_span(document, &["seas", "2"]), None);
+        let offset = document.find("-1").unwrap();
+        assert_eq!(key_at(document, offset).as_deref(), Some("seas.1.weight"));
     }
 
     #[test]

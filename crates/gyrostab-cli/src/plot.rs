@@ -40,6 +40,8 @@ pub struct Line {
     pub points: Vec<(f64, f64)>,
     /// Its colour.
     pub color: RGBColor,
+    /// Draw the points as dots, unjoined (a scatter), instead of a line.
+    pub markers: bool,
 }
 
 /// One panel: lines against the figure's shared x axis.
@@ -160,16 +162,29 @@ impl Figure {
             }
             for line in &panel.lines {
                 let color = line.color;
-                let series = chart
-                    .draw_series(LineSeries::new(
-                        decimate(&line.points, MAX_POINTS_PER_LINE),
-                        color.stroke_width(1),
-                    ))
-                    .map_err(fail)?;
-                if let Some(label) = &line.label {
-                    series.label(label.as_str()).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                    });
+                let points = decimate(&line.points, MAX_POINTS_PER_LINE);
+                if line.markers {
+                    let series = chart
+                        .draw_series(
+                            points
+                                .into_iter()
+                                .map(|point| Circle::new(point, 4, color.filled())),
+                        )
+                        .map_err(fail)?;
+                    if let Some(label) = &line.label {
+                        series
+                            .label(label.as_str())
+                            .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+                    }
+                } else {
+                    let series = chart
+                        .draw_series(LineSeries::new(points, color.stroke_width(1)))
+                        .map_err(fail)?;
+                    if let Some(label) = &line.label {
+                        series.label(label.as_str()).legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                        });
+                    }
                 }
             }
             if panel.lines.iter().any(|line| line.label.is_some()) {
@@ -283,6 +298,7 @@ mod tests {
                         label: None,
                         points: sine.clone(),
                         color: PALETTE[0],
+                        markers: false,
                     }],
                     guides: vec![],
                     y_range: None,
@@ -293,6 +309,7 @@ mod tests {
                         label: Some("unit 1".to_owned()),
                         points: sine,
                         color: PALETTE[1],
+                        markers: false,
                     }],
                     guides: vec![-0.9, 0.9],
                     y_range: Some((-1.5, 1.5)),

@@ -17,6 +17,20 @@ pub fn bar(total: u64, message: &'static str) -> ProgressBar {
     bar
 }
 
+/// A bar of `total` evaluations with the time left (ETA), for the design
+/// study; hidden unless standard output is a terminal. Its message says
+/// which stage runs.
+pub fn bar_with_eta(total: u64, message: &'static str) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(total), target(std::io::stdout().is_terminal()));
+    if let Ok(style) =
+        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} ({elapsed}, ETA {eta})")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(message);
+    bar
+}
+
 fn target(visible: bool) -> ProgressDrawTarget {
     if visible {
         ProgressDrawTarget::stderr()

@@ -370,7 +370,11 @@ fn hydro_error(error: &HydroError) -> Option<FieldError> {
     Some(mapped("vessel", VESSEL_KEYS, field, error.to_string()))
 }
 
-fn resolve_vessel(config: Option<&VesselConfig>) -> Result<Vessel, FieldError> {
+/// The vessel of a `[vessel]` section (the built-in stand-in without one).
+///
+/// # Errors
+/// A [`FieldError`] naming the `vessel.` key at fault.
+pub fn resolve_vessel(config: Option<&VesselConfig>) -> Result<Vessel, FieldError> {
     let Some(config) = config else {
         return Ok(presets::vessel(VesselPreset::Jh750StandIn));
     };
@@ -727,7 +731,15 @@ fn sea_error(error: &SeaError) -> FieldError {
     }
 }
 
-fn resolve_sea(config: Option<&SeaConfig>, natural_period: f64) -> Result<SeaSetup, FieldError> {
+/// The sea of a `[sea]` section (WMO sea state 3 without one), for a
+/// vessel of `natural_period` (s; a fetch-limited sea peaks near it).
+///
+/// # Errors
+/// A [`FieldError`] naming the `sea.` key at fault.
+pub fn resolve_sea(
+    config: Option<&SeaConfig>,
+    natural_period: f64,
+) -> Result<SeaSetup, FieldError> {
     let default = SeaConfig {
         kind: Some(SeaKind::Wmo),
         wmo_code: Some(DEFAULT_WMO_CODE),

@@ -2,8 +2,10 @@
 //! file contents — and returns it; [`crate::run`] then writes the files
 //! and prints, so a failed run leaves no output behind.
 
+pub mod optimize;
 pub mod reproduce;
 pub mod simulate;
+pub mod size;
 pub mod spectrum;
 pub mod sweep;
 
