@@ -109,7 +109,10 @@ mod tests {
         // Whole periods: the tone sits on one bin, its envelope is exactly
         // 3 everywhere; the trapezoid covers (n − 1)Δt of the record.
         let expected = 3.0 * (record - dt);
-        assert!((area - expected).abs() < 1e-9 * expected, "{area} vs {expected}");
+        assert!(
+            (area - expected).abs() < 1e-9 * expected,
+            "{area} vs {expected}"
+        );
     }
 
     #[test]
@@ -130,7 +133,10 @@ mod tests {
         let sum: Vec<f64> = slow.iter().zip(&fast).map(|(a, b)| a + b).collect();
         let area = high_frequency_envelope_area(&sum, dt, 5.0).unwrap();
         let expected = 0.5 * (sum.len() - 1) as f64 * dt;
-        assert!((area - expected).abs() < 1e-9 * expected, "{area} vs {expected}");
+        assert!(
+            (area - expected).abs() < 1e-9 * expected,
+            "{area} vs {expected}"
+        );
         // The area scales with the amplitude and does not depend on the sign.
         let negated: Vec<f64> = sum.iter().map(|x| -2.0 * x).collect();
         let doubled = high_frequency_envelope_area(&negated, dt, 5.0).unwrap();
@@ -143,6 +149,11 @@ mod tests {
         assert!(error.to_string().starts_with("interval = 0"), "{error}");
         let error = high_frequency_envelope_area(&[1.0, 2.0], 0.1, f64::NAN).unwrap_err();
         assert!(error.to_string().starts_with("cutoff = NaN"), "{error}");
-        assert!(high_frequency_envelope_area(&[5.0], 0.1, 1.0).unwrap().abs() < f64::MIN_POSITIVE);
+        assert!(
+            high_frequency_envelope_area(&[5.0], 0.1, 1.0)
+                .unwrap()
+                .abs()
+                < f64::MIN_POSITIVE
+        );
     }
 }

@@ -385,10 +385,14 @@ impl StabiliserProblemBuilder {
         let roll = vessel.roll_model();
         let envelope_cutoff = match self.envelope_cutoff {
             Some(cutoff) => positive("envelope_cutoff", cutoff)?,
-            None => 3.0 * roll.natural_frequency().map_err(|_| missing("envelope_cutoff"))?,
+            None => {
+                3.0 * roll
+                    .natural_frequency()
+                    .map_err(|_| missing("envelope_cutoff"))?
+            }
         };
-        let reference_rotor =
-            Rotor::new(reference.dimensions, material.density()).map_err(DesignError::InvalidReference)?;
+        let reference_rotor = Rotor::new(reference.dimensions, material.density())
+            .map_err(DesignError::InvalidReference)?;
         positive("reference rotor_speed", reference.spin_rate)?;
         positive("reference damping", reference.damping)?;
 
@@ -417,7 +421,8 @@ impl StabiliserProblemBuilder {
             reference_speed_measure: 1.0,
             constraint_names: Vec::new(),
         };
-        problem.reference_speed_measure = problem.speed_measure(&reference_rotor, reference.spin_rate);
+        problem.reference_speed_measure =
+            problem.speed_measure(&reference_rotor, reference.spin_rate);
         let reference_units = problem.units_of(&reference, &reference_rotor)?;
         for sea in self.seas {
             let simulation = Simulation::builder()
@@ -447,7 +452,8 @@ impl StabiliserProblemBuilder {
             let interval = simulation.output_interval();
             let reference_envelope =
                 high_frequency_envelope_area(&torque, interval, envelope_cutoff)?;
-            let mean_torque = torque.iter().map(|t| t.abs()).sum::<f64>() / torque.len().max(1) as f64;
+            let mean_torque =
+                torque.iter().map(|t| t.abs()).sum::<f64>() / torque.len().max(1) as f64;
             problem.seas.push(SeaCase {
                 weight: sea.occurrence_weight() / total_weight,
                 sea,
@@ -687,7 +693,12 @@ impl StabiliserProblem {
             .collect())
     }
 
-    fn rotor_properties(&self, rotor: &Rotor, design: &Design, units: &[Unit]) -> Result<RotorProperties> {
+    fn rotor_properties(
+        &self,
+        rotor: &Rotor,
+        design: &Design,
+        units: &[Unit],
+    ) -> Result<RotorProperties> {
         let stress = rotor.check_rim_stress(
             design.spin_rate,
             self.material.poisson_ratio(),
@@ -791,8 +802,9 @@ impl StabiliserProblem {
             if sigma > 0.0 {
                 // A Gaussian β spends the fraction erfc(β_max / (√2 σ_β))
                 // beyond ±β_max.
-                time_on_stops = time_on_stops
-                    .max(libm::erfc(self.max_precession / (std::f64::consts::SQRT_2 * sigma)));
+                time_on_stops = time_on_stops.max(libm::erfc(
+                    self.max_precession / (std::f64::consts::SQRT_2 * sigma),
+                ));
             }
         }
         let off = case.off_std_frequency;
@@ -879,7 +891,10 @@ impl StabiliserProblem {
             push("length_fits_space", d.h2 / space.smallest_side() - 1.0);
         }
         if let Some(drive) = self.drive {
-            push("speed_within_drive", design.spin_rate / drive.max_spin_rate() - 1.0);
+            push(
+                "speed_within_drive",
+                design.spin_rate / drive.max_spin_rate() - 1.0,
+            );
         }
         if let Some(min) = self.mass_range[0] {
             push("min_mass", 1.0 - total_mass / min);

@@ -10,6 +10,10 @@ use gyrostab_bfo::{
 use crate::assessment::Assessment;
 use crate::error::{DesignError, Result};
 use crate::problem::{Fidelity, StabiliserProblem};
+use crate::variables::DesignSpace;
+
+/// Half-width of the refinement box, as a fraction of each variable's range.
+const REFINEMENT_BOX: f64 = 0.05;
 
 /// Which part of a study is running.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -91,7 +95,7 @@ pub struct StudyResult {
 /// ```no_run
 /// use gyrostab_design::DesignStudy;
 /// let study = DesignStudy::builder().evaluations_per_run(400).front_evaluations(800).seed(3).build()?;
-/// assert_eq!(study.budget(), 4 * 400 + 800);
+/// assert_eq!(study.budget(), 5 * 400 + 800);
 /// # Ok::<(), gyrostab_design::DesignError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -224,10 +228,11 @@ impl DesignStudy {
         DesignStudyBuilder::default()
     }
 
-    /// The whole budget of evaluations: four single-objective runs and
-    /// the front's.
+    /// The whole budget of evaluations: five single-objective runs (three
+    /// for the ideal point, the compromise and its refinement) and the
+    /// front's.
     pub fn budget(&self) -> usize {
-        4 * self.evaluations_per_run + self.front_evaluations
+        5 * self.evaluations_per_run + self.front_evaluations
     }
 
     /// Runs the study on `problem`, calling `observer` after every
@@ -279,13 +284,67 @@ impl DesignStudy {
             Control::Continue
         };
         let outcome = self.ideal_point(&method, problem, &mut watch)?;
-        let spent = outcome.evaluations;
-        let invalid = outcome.invalid_evaluations;
+        let mut spent = outcome.evaluations;
+        let mut invalid = outcome.invalid_evaluations;
         if !outcome.compromise.feasible() {
             return Err(DesignError::NoFeasibleDesign {
                 violation: outcome.compromise.violation,
             });
         }
+        // Refinement: the eq. 48 distance is flat along the trade-off
+        // between reduction and mass, so a second compromise run in a box
+        // of ±5 % of each range around the first settles where the first
+        // only came near.
+        let space = problem.space();
+        let first = space.decode(&outcome.compromise.x);
+        let mut narrow = DesignSpace::fixed_at(first);
+        for (k, &variable) in space.free_variables().iter().enumerate() {
+            let (lower, upper, width) = (
+                space.bounds().lower()[k],
+                space.bounds().upper()[k],
+                space.bounds().width()[k],
+            );
+            let centre = outcome.compromise.x[k];
+            narrow = narrow.free(
+                variable,
+                (centre - REFINEMENT_BOX * width).max(lower),
+                (centre + REFINEMENT_BOX * width).min(upper),
+            );
+        }
+        let refined_problem = problem.with_space(narrow.build()?);
+        let refinement = IdealPointMethod::new(self.solver.clone(), self.weights.clone())
+            .with_ideal_point(outcome.ideal.clone())?;
+        let before_refinement = spent;
+        // The refinement's curve continues the compromise run's.
+        let offset = convergence
+            .last()
+            .map_or(0, |point: &ConvergencePoint| point.evaluations);
+        let first_distance = outcome.distance;
+        let mut watch_refinement = |generation: &Generation<'_>| {
+            if let Some(best) = generation.best
+                && best.feasible()
+            {
+                convergence.push(ConvergencePoint {
+                    evaluations: offset + generation.evaluations,
+                    distance: best.value().min(first_distance),
+                });
+            }
+            observer(&Progress {
+                stage: Stage::Compromise,
+                evaluations: before_refinement + generation.evaluations,
+                budget,
+                best: generation.best_value(),
+            });
+            Control::Continue
+        };
+        let refined = self.ideal_point(&refinement, &refined_problem, &mut watch_refinement)?;
+        spent += refined.evaluations;
+        invalid += refined.invalid_evaluations;
+        let chosen_x = if refined.compromise.feasible() && refined.distance < outcome.distance {
+            refined_problem.space().decode(&refined.compromise.x)
+        } else {
+            first
+        };
         let ideal = [outcome.ideal[0], outcome.ideal[1], outcome.ideal[2]];
         let distance = |objectives: &[f64; 3]| -> f64 {
             objectives
@@ -296,9 +355,8 @@ impl DesignStudy {
                 .sum::<f64>()
                 .sqrt()
         };
-        let space = problem.space();
         let initial = problem.assess(problem.reference())?;
-        let compromise = problem.assess(&space.decode(&outcome.compromise.x))?;
+        let compromise = problem.assess(&chosen_x)?;
         let verify = |assessment: &Assessment| -> Result<Assessment> {
             if problem.fidelity() == Fidelity::TimeDomain {
                 Ok(assessment.clone())
@@ -379,7 +437,9 @@ impl DesignStudy {
         let seed = self.seed ^ 0xF0F0_F0F0_0000_0001;
         #[cfg(feature = "rayon")]
         if self.parallel {
-            return Ok(self.pareto.run_parallel_observed(problem, seed, &mut &mut *watch)?);
+            return Ok(self
+                .pareto
+                .run_parallel_observed(problem, seed, &mut &mut *watch)?);
         }
         Ok(self.pareto.run_observed(problem, seed, &mut &mut *watch)?)
     }

@@ -245,15 +245,11 @@ impl DesignSpace {
     /// Whether `design`'s free values lie in their bounds and its fixed
     /// values equal the fixed ones.
     pub fn contains(&self, design: &Design) -> bool {
-        Variable::ALL
-            .iter()
-            .all(|&v| match self.ranges[v.index()] {
-                // A fixed value is copied, never computed: equal to the bit.
-                VariableRange::Fixed(value) => design.value(v).to_bits() == value.to_bits(),
-                VariableRange::Free { lower, upper } => {
-                    (lower..=upper).contains(&design.value(v))
-                }
-            })
+        Variable::ALL.iter().all(|&v| match self.ranges[v.index()] {
+            // A fixed value is copied, never computed: equal to the bit.
+            VariableRange::Fixed(value) => design.value(v).to_bits() == value.to_bits(),
+            VariableRange::Free { lower, upper } => (lower..=upper).contains(&design.value(v)),
+        })
     }
 }
 

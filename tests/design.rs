@@ -1,0 +1,248 @@
+//! The design layer against things that could prove it wrong: a dense grid
+//! search, Pareto dominance checked pair by pair, every reported design's
+//! constraints re-checked from scratch, and the optimum's spread over
+//! optimiser seeds.
+
+use gyrostab::bfo::{Bfo, Bounds, Lifetime, MoveRule, Problem, StepSize, Tumble};
+use gyrostab::design::{
+    Design, DesignSpace, DesignStudy, Fidelity, PrecessionLimit, StabiliserProblem, Variable,
+    presets,
+};
+use gyrostab::hydro::presets::jh750_stand_in;
+
+/// The built-in case over `space`, at `fidelity`, in the given Table 1
+/// seas (by index).
+fn problem(space: DesignSpace, fidelity: Fidelity, seas: &[usize]) -> StabiliserProblem {
+    problem_with_limit(space, fidelity, seas, 0.02)
+}
+
+/// As [`problem`], with at most `on_stops` of each record on the stops.
+fn problem_with_limit(
+    space: DesignSpace,
+    fidelity: Fidelity,
+    seas: &[usize],
+    on_stops: f64,
+) -> StabiliserProblem {
+    let all = presets::table1_seas().unwrap();
+    StabiliserProblem::builder()
+        .vessel(&jh750_stand_in())
+        .frame_inertia(presets::JH750_FRAME_INERTIA)
+        .seas(seas.iter().map(|&k| all[k].clone()))
+        .reference(presets::jh750_reference_design())
+        .installation(presets::jh750_installation().unwrap())
+        .drive(presets::jh750_drive().unwrap())
+        .precession_limit(PrecessionLimit::time_on_stops(on_stops).unwrap())
+        .space(space)
+        .fidelity(fidelity)
+        .build()
+        .unwrap()
+}
+
+fn damping_only(lower: f64, upper: f64) -> DesignSpace {
+    DesignSpace::fixed_at(presets::jh750_reference_design())
+        .free(Variable::Damping, lower, upper)
+        .build()
+        .unwrap()
+}
+
+/// 1 − S alone, the one objective that moves when only C is free.
+struct OneMinusReduction<'a>(&'a StabiliserProblem);
+
+impl Problem for OneMinusReduction<'_> {
+    fn bounds(&self) -> &Bounds {
+        self.0.bounds()
+    }
+    fn constraints(&self) -> usize {
+        self.0.constraints()
+    }
+    fn evaluate(&self, x: &[f64], objectives: &mut [f64], constraints: &mut [f64]) {
+        let mut all = [0.0; 3];
+        self.0.evaluate(x, &mut all, constraints);
+        objectives[0] = all[0];
+    }
+}
+
+/// The best feasible 1 − S over a uniform grid of C.
+fn grid_optimum(problem: &StabiliserProblem, lower: f64, upper: f64, points: usize) -> (f64, f64) {
+    let mut best = (f64::NAN, f64::INFINITY);
+    for k in 0..points {
+        let damping = lower + (upper - lower) * k as f64 / (points - 1) as f64;
+        let design = Design {
+            damping,
+            ..presets::jh750_reference_design()
+        };
+        let assessment = problem.assess(&design).unwrap();
+        if assessment.feasible() && assessment.objectives[0] < best.1 {
+            best = (damping, assessment.objectives[0]);
+        }
+    }
+    best
+}
+
+fn bfo_optimum(problem: &StabiliserProblem, evaluations: usize) -> (f64, f64) {
+    let solver = Bfo::builder()
+        .population(8)
+        .tumble(Tumble::Differential {
+            line_probability: 0.3,
+        })
+        .moves(MoveRule::Greedy)
+        .step(StepSize::LinearDecreasing {
+            start: 0.05,
+            end: 1e-4,
+        })
+        .lifetime(Lifetime::BudgetShare)
+        .max_evaluations(evaluations)
+        .build()
+        .unwrap();
+    let result = solver.run(&OneMinusReduction(problem), 7).unwrap();
+    assert!(result.best.feasible());
+    (result.best.x[0], result.best.value())
+}
+
+#[test]
+fn with_only_damping_free_bfo_matches_a_dense_grid_in_the_frequency_domain() {
+    let problem = problem(damping_only(5.0, 200.0), Fidelity::FrequencyDomain, &[0, 1]);
+    let (grid_damping, grid_best) = grid_optimum(&problem, 5.0, 200.0, 1951);
+    let (bfo_damping, bfo_best) = bfo_optimum(&problem, 300);
+    println!(
+        "grid: C = {grid_damping:.2}, 1 − S = {grid_best:.5}; BFO: C = {bfo_damping:.2}, 1 − S = {bfo_best:.5}"
+    );
+    assert!(
+        (bfo_best - grid_best).abs() <= 0.01 * grid_best,
+        "BFO {bfo_best} vs grid {grid_best}"
+    );
+}
+
+#[test]
+fn with_only_damping_free_bfo_matches_a_dense_grid_in_the_time_domain() {
+    // One sea keeps the grid affordable in a debug build. It is milder
+    // than Table 1's so that the precession stays off its stops: each
+    // impact on a stop moves the record's roll a little, and the objective
+    // is then ragged on scales finer than any affordable grid (in Table 1's
+    // 12 s sea, BFO finds C = 16.57 with 1 − S 1.8 % below the best of a
+    // 0.5 N m s/rad grid).
+    let mild = gyrostab::design::DesignSea::new(
+        "mild",
+        gyrostab::sea::PiersonMoskowitz::from_hs_t1(1.0, 7.0).unwrap(),
+    );
+    let problem = StabiliserProblem::builder()
+        .vessel(&jh750_stand_in())
+        .frame_inertia(presets::JH750_FRAME_INERTIA)
+        .sea(mild)
+        .reference(presets::jh750_reference_design())
+        .space(damping_only(5.0, 120.0))
+        .build()
+        .unwrap();
+    let reference = problem.assess(problem.reference()).unwrap();
+    assert!(reference.max_precession() < problem.max_precession());
+    let (grid_damping, grid_best) = grid_optimum(&problem, 5.0, 120.0, 231);
+    let (bfo_damping, bfo_best) = bfo_optimum(&problem, 160);
+    println!(
+        "grid: C = {grid_damping:.2}, 1 − S = {grid_best:.5}; BFO: C = {bfo_damping:.2}, 1 − S = {bfo_best:.5}"
+    );
+    assert!(
+        (bfo_best - grid_best).abs() <= 0.01 * grid_best,
+        "BFO {bfo_best} vs grid {grid_best}"
+    );
+}
+
+/// Whether `a` dominates `b` (minimisation).
+fn dominates(a: &[f64; 3], b: &[f64; 3]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x <= y) && a.iter().zip(b).any(|(x, y)| x < y)
+}
+
+#[test]
+fn the_reported_front_is_non_dominated_and_every_design_meets_every_constraint() {
+    let space = presets::jh750_full_space().build().unwrap();
+    let screened = problem(space.clone(), Fidelity::FrequencyDomain, &[0, 1]);
+    let study = DesignStudy::builder()
+        .evaluations_per_run(150)
+        .front_evaluations(600)
+        .seed(5)
+        .build()
+        .unwrap();
+    let result = study.run(&screened, &mut |_| {}).unwrap();
+    assert!(result.front.len() >= 5, "{} designs", result.front.len());
+    for (i, a) in result.front.iter().enumerate() {
+        for (j, b) in result.front.iter().enumerate() {
+            assert!(
+                i == j || !dominates(&a.objectives, &b.objectives),
+                "front design {i} dominates {j}"
+            );
+        }
+    }
+    // From scratch: a new problem, built again, assesses every reported
+    // design (the front, the compromise) at both fidelities.
+    let fresh_screen = problem(space.clone(), Fidelity::FrequencyDomain, &[0, 1]);
+    let fresh_time = problem(space.clone(), Fidelity::TimeDomain, &[0, 1]);
+    let reported = result
+        .front
+        .iter()
+        .map(|a| a.design)
+        .chain([result.compromise.design]);
+    for design in reported {
+        assert!(space.contains(&design), "{design:?} leaves the box");
+        for fresh in [&fresh_screen, &fresh_time] {
+            let again = fresh.assess(&design).unwrap();
+            let violated: Vec<_> = again.violated().map(|c| c.name).collect();
+            assert!(violated.is_empty(), "{design:?} violates {violated:?}");
+        }
+        // Derived quantities come from the geometry, not from settings.
+        let rotor =
+            gyrostab::gyro::Rotor::new(design.dimensions, gyrostab::gyro::STEEL_DENSITY).unwrap();
+        let again = fresh_screen.assess(&design).unwrap();
+        assert!((again.total_mass - 2.0 * rotor.mass()).abs() < 1e-9 * again.total_mass);
+        assert!(
+            (again.rotor.angular_momentum - rotor.spin_inertia() * design.spin_rate).abs()
+                < 1e-9 * again.rotor.angular_momentum
+        );
+        assert!(
+            (again.rotor.gimbal_inertia
+                - rotor.transverse_inertia()
+                - presets::JH750_FRAME_INERTIA)
+                .abs()
+                < 1e-12
+        );
+    }
+}
+
+#[test]
+fn the_chosen_design_varies_little_over_optimiser_seeds() {
+    // Rim diameter and length, speed and damping free. The eq. 48 distance
+    // is flat along the trade-off between reduction and mass (its change
+    // is second order in the reduction's), so the chosen reduction settles
+    // only once the distance has converged to about 1e-4.
+    let reference = presets::jh750_reference_design();
+    let space = DesignSpace::fixed_at(reference)
+        .free(Variable::D1, 0.25, 0.45)
+        .free(Variable::H1, 0.03, 0.12)
+        .free(Variable::RotorSpeed, 314.0, 942.0)
+        .free(Variable::Damping, 5.0, 200.0)
+        .build()
+        .unwrap();
+    let screened = problem(space, Fidelity::FrequencyDomain, &[0, 1]);
+    let mut reductions = Vec::new();
+    let mut verified = Vec::new();
+    for seed in 1..=5 {
+        let study = DesignStudy::builder()
+            .evaluations_per_run(3000)
+            .front_evaluations(0)
+            .seed(seed)
+            .build()
+            .unwrap();
+        let result = study.run(&screened, &mut |_| {}).unwrap();
+        reductions.push(result.compromise.reduction);
+        verified.push(result.verified[1].reduction);
+    }
+    let spread = |values: &[f64]| {
+        values.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            - values.iter().copied().fold(f64::INFINITY, f64::min)
+    };
+    println!(
+        "compromise reductions over 5 seeds: screened {reductions:?} (spread {:.4}), time domain {verified:?} (spread {:.4})",
+        spread(&reductions),
+        spread(&verified)
+    );
+    assert!(spread(&reductions) < 0.02, "{reductions:?}");
+    assert!(spread(&verified) < 0.02, "{verified:?}");
+}
