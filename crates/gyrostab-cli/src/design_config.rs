@@ -882,6 +882,27 @@ mod tests {
     }
 
     #[test]
+    fn the_example_file_is_the_built_in_case() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/optimize.toml");
+        let text = std::fs::read_to_string(&path).unwrap();
+        let source = DesignSource::parse(Some(&path), text).unwrap();
+        let example = resolve(&source, Fidelity::TimeDomain).unwrap();
+        let built_in = resolve(&DesignSource::built_in(), Fidelity::TimeDomain).unwrap();
+        assert_eq!(example.settings, built_in.settings);
+        assert_eq!(example.problem.space(), built_in.problem.space());
+        assert_eq!(example.problem.reference(), built_in.problem.reference());
+        assert_eq!(example.problem.sea_names(), built_in.problem.sea_names());
+        assert_eq!(
+            example.problem.constraint_names(),
+            built_in.problem.constraint_names()
+        );
+        let reference = built_in.problem.reference();
+        let a = example.problem.assess(reference).unwrap();
+        let b = built_in.problem.assess(reference).unwrap();
+        assert_eq!(a, b);
+    }
+
+    #[test]
     fn variables_are_fixed_or_freed_in_edge_units() {
         let text = "[variables]\nrotor_rpm = 5000\ndamping_n_m_s_per_rad = [10, 90]\n";
         let source = DesignSource::parse(None, text.to_owned()).unwrap();
