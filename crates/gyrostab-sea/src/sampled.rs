@@ -263,25 +263,64 @@ fn fft_table(wave: &IrregularWave, dt: f64, count: usize) -> Option<(Vec<f64>, V
     if 2 * last >= size {
         return None;
     }
-    let mut spectrum = vec![Complex::new(0.0, 0.0); size];
-    for (j, c) in components.iter().enumerate() {
-        let n = index.first as usize + j;
-        let rotation = Complex::from_polar(1.0, c.phase);
-        spectrum[n] += rotation * (0.5 * (c.amplitude + c.slope_amplitude));
-        spectrum[size - n] += rotation.conj() * (0.5 * (c.amplitude - c.slope_amplitude));
-    }
     let plan = inverse_plan(size);
-    let mut scratch = vec![Complex::new(0.0, 0.0); plan.get_inplace_scratch_len()];
-    plan.process_with_scratch(&mut spectrum, &mut scratch);
-    let mut elevation = Vec::with_capacity(count);
-    let mut slope = Vec::with_capacity(count);
-    // The record is periodic in M samples; a table longer than one period
-    // wraps around.
-    for z in spectrum.iter().cycle().take(count) {
-        elevation.push(z.re);
-        slope.push(z.im);
+    FFT_BUFFERS.with_borrow_mut(|buffers| {
+        let (spectrum, scratch) = buffers.take(size, plan.get_inplace_scratch_len());
+        for (j, c) in components.iter().enumerate() {
+            let n = index.first as usize + j;
+            let rotation = Complex::from_polar(1.0, c.phase);
+            spectrum[n] += rotation * (0.5 * (c.amplitude + c.slope_amplitude));
+            spectrum[size - n] += rotation.conj() * (0.5 * (c.amplitude - c.slope_amplitude));
+        }
+        plan.process_with_scratch(spectrum, scratch);
+        // The record is periodic in M samples; a table longer than one
+        // period wraps around.
+        let (elevation, slope) = spectrum
+            .iter()
+            .cycle()
+            .take(count)
+            .map(|z| (z.re, z.im))
+            .unzip();
+        buffers.release();
+        Some((elevation, slope, size))
+    })
+}
+
+/// Largest transform whose buffers a thread keeps between tables (2²⁰
+/// points, 32 MiB with the scratch): up to it the buffers are reused, which
+/// spares the allocator the fresh pages of every table (they cost about as
+/// much as the transform), above it they are freed after each table.
+const MAX_KEPT_FFT: usize = 1 << 20;
+
+/// The buffers of one thread's last transform, reused by the next.
+#[derive(Default)]
+struct FftBuffers {
+    spectrum: Vec<Complex<f64>>,
+    scratch: Vec<Complex<f64>>,
+}
+
+impl FftBuffers {
+    /// A zeroed spectrum of `size` points and a scratch of `scratch` points.
+    fn take(&mut self, size: usize, scratch: usize) -> (&mut [Complex<f64>], &mut [Complex<f64>]) {
+        self.spectrum.clear();
+        self.spectrum.resize(size, Complex::new(0.0, 0.0));
+        // The transform writes its scratch before it reads it.
+        if self.scratch.len() < scratch {
+            self.scratch.resize(scratch, Complex::new(0.0, 0.0));
+        }
+        (&mut self.spectrum, &mut self.scratch[..scratch])
     }
-    Some((elevation, slope, size))
+
+    /// Frees the buffers of a transform too large to keep.
+    fn release(&mut self) {
+        if self.spectrum.len().max(self.scratch.len()) > MAX_KEPT_FFT {
+            *self = Self::default();
+        }
+    }
+}
+
+thread_local! {
+    static FFT_BUFFERS: std::cell::RefCell<FftBuffers> = std::cell::RefCell::default();
 }
 
 #[cfg(test)]
@@ -301,6 +340,38 @@ mod tests {
         assert_eq!(previous_smooth(30239.0), Some(30000));
         assert_eq!(previous_smooth(13.0), Some(12));
         assert_eq!(previous_smooth(0.5), None);
+    }
+
+    #[test]
+    fn reused_buffers_leave_no_trace_of_the_previous_table() {
+        let sea = Jonswap::new(1.0, 4.0, 3.3).unwrap();
+        let table = move |seed: u64, components: usize| {
+            crate::IrregularWave::builder(&sea)
+                .seed(seed)
+                .duration(40.0)
+                .components(components)
+                .cutoff(7.0)
+                .build_sampled(0.005)
+                .unwrap()
+        };
+        // A table with a long period, then one with a shorter period (a
+        // smaller transform in the same buffers), against the second built
+        // on a fresh thread.
+        let long = table(1, 400);
+        let short = table(2, 100);
+        let fresh = std::thread::spawn(move || table(2, 100)).join().unwrap();
+        assert!(matches!(short.method(), SamplingMethod::Fft { .. }));
+        assert_ne!(long.method(), short.method());
+        let bits = |values: &[f64]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(short.slope_samples()), bits(fresh.slope_samples()));
+        assert_eq!(
+            bits(short.elevation_samples()),
+            bits(fresh.elevation_samples())
+        );
+        assert_eq!(
+            bits(table(1, 400).slope_samples()),
+            bits(long.slope_samples())
+        );
     }
 
     #[test]
