@@ -310,14 +310,6 @@ pub fn variable_key(variable: Variable) -> &'static str {
     }
 }
 
-/// A variable's value at the edge: rpm for the rotor speed, else SI.
-pub fn edge_value(variable: Variable, value: f64) -> f64 {
-    match variable {
-        Variable::RotorSpeed => gyrostab_gyro::rad_per_s_to_rpm(value),
-        _ => value,
-    }
-}
-
 impl VariablesConfig {
     fn get(&self, variable: Variable) -> Option<RangeConfig> {
         match variable {

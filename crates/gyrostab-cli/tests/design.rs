@@ -199,7 +199,7 @@ fn size_json_holds_the_lightest_design_beside_the_rule_of_thumb() {
     );
     let document = stdout_json(&output);
     assert_eq!(document["command"], "size");
-    assert_eq!(number(&document, "target_reduction_std"), 40.0);
+    assert!((number(&document, "target_reduction_std") - 40.0).abs() < 1e-12);
     assert!(number(&document, "reduction_std") >= 40.0);
     assert!(document["verified_feasible"].is_boolean());
     assert!(number(&document, "verified_reduction_std") > 0.0);
