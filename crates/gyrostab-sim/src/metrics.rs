@@ -37,14 +37,26 @@ impl SignalStatistics {
     /// assert!((statistics.significant_amplitude - 2.0).abs() < 1e-4);
     /// ```
     pub fn of(samples: &[f64]) -> Option<Self> {
-        if samples.len() < 2 || samples.iter().any(|v| !v.is_finite()) {
+        if samples.len() < 2 {
+            return None;
+        }
+        // One pass for everything that does not need the mean: independent
+        // running sums side by side cost one pass's latency, not four. Each
+        // sum still adds its terms in sample order.
+        let (mut finite, mut sum, mut sum_of_squares, mut max_abs) = (true, 0.0, 0.0, 0.0_f64);
+        for &v in samples {
+            finite &= v.is_finite();
+            sum += v;
+            sum_of_squares += v * v;
+            max_abs = max_abs.max(v.abs());
+        }
+        if !finite {
             return None;
         }
         let count = samples.len() as f64;
-        let mean = samples.iter().sum::<f64>() / count;
+        let mean = sum / count;
         let variance = samples.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (count - 1.0);
-        let rms = (samples.iter().map(|v| v * v).sum::<f64>() / count).sqrt();
-        let max_abs = samples.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let rms = (sum_of_squares / count).sqrt();
         Some(Self {
             mean,
             standard_deviation: variance.sqrt(),

@@ -146,30 +146,36 @@ impl RunResult {
             .iter()
             .zip(stops)
             .map(|(unit, stop)| {
-                let samples_on_stops = match stop {
-                    Some(limit) => unit
-                        .precession
-                        .iter()
-                        .filter(|beta| beta.abs() >= *limit)
-                        .count(),
-                    None => 0,
-                };
+                // One pass over the unit's series: largest |β|, samples on
+                // the stops, summed damper power (in sample order).
+                let limit = stop.unwrap_or(f64::INFINITY);
+                let (mut max_precession, mut samples_on_stops) = (0.0_f64, 0_usize);
+                for beta in &unit.precession {
+                    max_precession = max_precession.max(beta.abs());
+                    samples_on_stops += usize::from(beta.abs() >= limit);
+                }
                 let count = unit.damper_power.len().max(1) as f64;
                 PrecessionUse {
-                    max_precession: max_abs(&mut unit.precession.iter().copied()),
+                    max_precession,
                     time_on_stops: samples_on_stops as f64 * interval,
                     mean_damper_power: unit.damper_power.iter().sum::<f64>() / count,
                 }
             })
             .collect();
+        let (mut max_roll, mut max_pitch, mut max_yaw) = (0.0_f64, 0.0_f64, 0.0_f64);
+        for torque in &series.total_torque {
+            max_roll = max_roll.max(torque.roll.abs());
+            max_pitch = max_pitch.max(torque.pitch.abs());
+            max_yaw = max_yaw.max(torque.yaw.abs());
+        }
         let metrics = RunMetrics {
             roll: statistics(&series.roll),
             wave_slope: statistics(&series.wave_slope),
             max_precession: precession.iter().fold(0.0, |m, p| m.max(p.max_precession)),
             precession,
-            max_total_roll_torque: max_abs(&mut series.total_torque.iter().map(|t| t.roll)),
-            max_total_pitch_torque: max_abs(&mut series.total_torque.iter().map(|t| t.pitch)),
-            max_total_yaw_torque: max_abs(&mut series.total_torque.iter().map(|t| t.yaw)),
+            max_total_roll_torque: max_roll,
+            max_total_pitch_torque: max_pitch,
+            max_total_yaw_torque: max_yaw,
             max_unit_yaw_torque: max_abs(
                 &mut series
                     .units
