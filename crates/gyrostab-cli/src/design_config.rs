@@ -28,8 +28,9 @@ use crate::scenario::{SeaSetup, resolve_sea, resolve_vessel};
 
 /// The built-in study's colony size.
 pub const DEFAULT_POPULATION: usize = 16;
-/// The built-in study's evaluations per single-objective run (four runs:
-/// one per objective for the ideal point, one for the compromise).
+/// The built-in study's evaluations per single-objective run (five runs:
+/// one per objective for the ideal point, the compromise and its
+/// refinement).
 pub const DEFAULT_EVALUATIONS_PER_RUN: usize = 300;
 /// The built-in study's evaluations of the Pareto front.
 pub const DEFAULT_FRONT_EVALUATIONS: usize = 600;

@@ -111,7 +111,7 @@ pub struct FrontDesign {
 /// One point of the compromise run's convergence.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ConvergenceRow {
-    /// Evaluations of the compromise run so far.
+    /// Evaluations of the compromise run (and its refinement) so far.
     pub evaluations: usize,
     /// The best feasible weighted distance to the ideal point (eq. 48).
     pub distance: f64,
@@ -150,7 +150,7 @@ fn stage_label(stage: Stage, names: &[&str; 3]) -> String {
             "ideal point: {}",
             names.get(objective).copied().unwrap_or("objective")
         ),
-        Stage::Compromise => "compromise (eq. 48)".to_owned(),
+        Stage::Compromise => "compromise and refinement (eq. 48)".to_owned(),
         Stage::Front => "Pareto front".to_owned(),
     }
 }
@@ -434,7 +434,7 @@ fn add_plots(
     add_figure(files, directory, "pareto_front", &pareto)?;
 
     let curve = Figure {
-        title: "Convergence of the compromise run (eq. 48)".to_owned(),
+        title: "Convergence of the compromise and its refinement (eq. 48)".to_owned(),
         x_label: "evaluations".to_owned(),
         panels: vec![Panel {
             y_label: "weighted distance to the ideal point".to_owned(),
