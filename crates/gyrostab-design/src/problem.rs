@@ -609,6 +609,16 @@ impl StabiliserProblem {
         Ok(self.case(sea)?.simulation.run_gyros_off()?)
     }
 
+    /// The design an optimiser's vector `x` (the free values, in
+    /// design-vector order) stands for: decoded, its rotor's nesting
+    /// restored ([`Design::repaired`]) and clamped into the box. Every
+    /// point of the box thus names a real rotor, and an optimum lying on
+    /// D2 → D1 or H2 = H1 is a whole region of the box rather than a thin
+    /// diagonal the optimiser's steps would rarely hit.
+    pub fn design_of(&self, x: &[f64]) -> Design {
+        self.space.clamp(&self.space.decode(x).repaired())
+    }
+
     /// Assesses `design` at the problem's fidelity.
     ///
     /// # Errors
@@ -971,11 +981,11 @@ impl Problem for StabiliserProblem {
         self.constraint_names.len()
     }
 
-    /// Assesses the design of the free values `x`. A design that cannot be
+    /// Assesses [`StabiliserProblem::design_of`] `x`. A design that cannot be
     /// simulated (a refused step, a failed run) comes back NaN: the
     /// optimiser counts it invalid and never reports it.
     fn evaluate(&self, x: &[f64], objectives: &mut [f64], constraints: &mut [f64]) {
-        match self.assess(&self.space.decode(x)) {
+        match self.assess(&self.design_of(x)) {
             Ok(assessment) => {
                 objectives.copy_from_slice(&assessment.objectives);
                 for (slot, constraint) in constraints.iter_mut().zip(&assessment.constraints) {

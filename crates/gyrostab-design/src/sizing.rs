@@ -142,7 +142,7 @@ pub fn size(problem: &StabiliserProblem, target: f64, settings: SizingSettings) 
             violation: result.best.violation,
         });
     }
-    let design = constrained.space().decode(&result.best.x);
+    let design = constrained.design_of(&result.best.x);
     let assessed = constrained.assess(&design)?;
     let verified = if constrained.fidelity() == Fidelity::TimeDomain {
         assessed.clone()

@@ -27,6 +27,8 @@ pub enum Stage {
     Compromise,
     /// The multi-objective run for the Pareto front.
     Front,
+    /// The compromise searched again around the best point known.
+    Refinement,
 }
 
 /// What a study's observer sees after every generation.
@@ -236,7 +238,9 @@ impl DesignStudy {
     }
 
     /// Runs the study on `problem`, calling `observer` after every
-    /// generation.
+    /// generation: the ideal point, the compromise, the Pareto front, then
+    /// a refinement of the compromise around the better of the first
+    /// compromise and the front's point nearest the ideal point.
     ///
     /// # Errors
     /// [`DesignError::NoFeasibleDesign`] if the compromise breaks a
@@ -248,105 +252,52 @@ impl DesignStudy {
         observer: &mut dyn FnMut(&Progress),
     ) -> Result<StudyResult> {
         let budget = self.budget();
-        let method = IdealPointMethod::new(self.solver.clone(), self.weights.clone());
-        let mut run_index = 0usize;
-        let mut spent_before_run = 0usize;
-        let mut last_in_run = 0usize;
+        let mut spent = 0usize;
+        let mut invalid = 0usize;
         let mut convergence = Vec::new();
-        let mut watch = |generation: &Generation<'_>| {
-            if generation.index == 1 && last_in_run > 0 {
-                run_index += 1;
-                spent_before_run += last_in_run;
-            }
-            last_in_run = generation.evaluations;
-            let stage = if run_index < 3 {
-                Stage::IdealPoint {
-                    objective: run_index,
+
+        // 1–2. The ideal point and the first compromise.
+        let method = IdealPointMethod::new(self.solver.clone(), self.weights.clone());
+        let outcome = {
+            let mut run_index = 0usize;
+            let mut spent_before_run = 0usize;
+            let mut last_in_run = 0usize;
+            let mut watch = |generation: &Generation<'_>| {
+                if generation.index == 1 && last_in_run > 0 {
+                    run_index += 1;
+                    spent_before_run += last_in_run;
                 }
-            } else {
-                Stage::Compromise
+                last_in_run = generation.evaluations;
+                let stage = if run_index < 3 {
+                    Stage::IdealPoint {
+                        objective: run_index,
+                    }
+                } else {
+                    Stage::Compromise
+                };
+                if stage == Stage::Compromise
+                    && let Some(best) = generation.best
+                    && best.feasible()
+                {
+                    convergence.push(ConvergencePoint {
+                        evaluations: generation.evaluations,
+                        distance: best.value(),
+                    });
+                }
+                observer(&Progress {
+                    stage,
+                    evaluations: spent_before_run + generation.evaluations,
+                    budget,
+                    best: generation.best_value(),
+                });
+                Control::Continue
             };
-            if stage == Stage::Compromise
-                && let Some(best) = generation.best
-                && best.feasible()
-            {
-                convergence.push(ConvergencePoint {
-                    evaluations: generation.evaluations,
-                    distance: best.value(),
-                });
-            }
-            observer(&Progress {
-                stage,
-                evaluations: spent_before_run + generation.evaluations,
-                budget,
-                best: generation.best_value(),
-            });
-            Control::Continue
+            self.ideal_point(&method, problem, &mut watch)?
         };
-        let outcome = self.ideal_point(&method, problem, &mut watch)?;
-        let mut spent = outcome.evaluations;
-        let mut invalid = outcome.invalid_evaluations;
-        if !outcome.compromise.feasible() {
-            return Err(DesignError::NoFeasibleDesign {
-                violation: outcome.compromise.violation,
-            });
-        }
-        // Refinement: the eq. 48 distance is flat along the trade-off
-        // between reduction and mass, so a second compromise run in a box
-        // of ±5 % of each range around the first settles where the first
-        // only came near.
-        let space = problem.space();
-        let first = space.decode(&outcome.compromise.x);
-        let mut narrow = DesignSpace::fixed_at(first);
-        for (k, &variable) in space.free_variables().iter().enumerate() {
-            let (lower, upper, width) = (
-                space.bounds().lower()[k],
-                space.bounds().upper()[k],
-                space.bounds().width()[k],
-            );
-            let centre = outcome.compromise.x[k];
-            narrow = narrow.free(
-                variable,
-                (centre - REFINEMENT_BOX * width).max(lower),
-                (centre + REFINEMENT_BOX * width).min(upper),
-            );
-        }
-        let refined_problem = problem.with_space(narrow.build()?);
-        let refinement = IdealPointMethod::new(self.solver.clone(), self.weights.clone())
-            .with_ideal_point(outcome.ideal.clone())?;
-        let before_refinement = spent;
-        // The refinement's curve continues the compromise run's.
-        let offset = convergence
-            .last()
-            .map_or(0, |point: &ConvergencePoint| point.evaluations);
-        let first_distance = outcome.distance;
-        let mut watch_refinement = |generation: &Generation<'_>| {
-            if let Some(best) = generation.best
-                && best.feasible()
-            {
-                convergence.push(ConvergencePoint {
-                    evaluations: offset + generation.evaluations,
-                    distance: best.value().min(first_distance),
-                });
-            }
-            observer(&Progress {
-                stage: Stage::Compromise,
-                evaluations: before_refinement + generation.evaluations,
-                budget,
-                best: generation.best_value(),
-            });
-            Control::Continue
-        };
-        let refined = self.ideal_point(&refinement, &refined_problem, &mut watch_refinement)?;
-        spent += refined.evaluations;
-        invalid += refined.invalid_evaluations;
-        let chosen_x = if refined.compromise.feasible() && refined.distance < outcome.distance {
-            refined_problem.space().decode(&refined.compromise.x)
-        } else {
-            first
-        };
+        spent += outcome.evaluations;
+        invalid += outcome.invalid_evaluations;
         let ideal = [outcome.ideal[0], outcome.ideal[1], outcome.ideal[2]];
-        let distance = |objectives: &[f64; 3]| -> f64 {
+        let distance = |objectives: &[f64]| -> f64 {
             objectives
                 .iter()
                 .zip(&ideal)
@@ -355,8 +306,101 @@ impl DesignStudy {
                 .sum::<f64>()
                 .sqrt()
         };
-        let initial = problem.assess(problem.reference())?;
-        let compromise = problem.assess(&chosen_x)?;
+
+        // 3. The Pareto front.
+        let archive = if self.front_evaluations > 0 {
+            let before = spent;
+            let mut watch_front = |generation: &Generation<'_>| {
+                observer(&Progress {
+                    stage: Stage::Front,
+                    evaluations: before + generation.evaluations,
+                    budget,
+                    best: None,
+                });
+                Control::Continue
+            };
+            let result = self.front(problem, &mut watch_front)?;
+            spent += result.evaluations;
+            invalid += result.invalid_evaluations;
+            result.archive
+        } else {
+            Vec::new()
+        };
+
+        // 4. Refinement. The eq. 48 distance is flat along the trade-off
+        // between reduction and mass, and the rotor's shape gives it more
+        // than one basin (a thick short rim, a thin long one): the
+        // compromise is searched again in a box of ±5 % of each range
+        // around the best point known so far.
+        let mut start = (outcome.distance, outcome.compromise.x.clone());
+        if !outcome.compromise.feasible() {
+            start.0 = f64::INFINITY;
+        }
+        for solution in archive.iter().filter(|s| s.feasible()) {
+            let d = distance(&solution.objectives);
+            if d < start.0 {
+                start = (d, solution.x.clone());
+            }
+        }
+        if !start.0.is_finite() {
+            return Err(DesignError::NoFeasibleDesign {
+                violation: outcome.compromise.violation,
+            });
+        }
+        let space = problem.space();
+        let centre = problem.design_of(&start.1);
+        let centre_x = space.encode(&centre);
+        let mut narrow = DesignSpace::fixed_at(centre);
+        for (k, &variable) in space.free_variables().iter().enumerate() {
+            let (lower, upper, width) = (
+                space.bounds().lower()[k],
+                space.bounds().upper()[k],
+                space.bounds().width()[k],
+            );
+            narrow = narrow.free(
+                variable,
+                (centre_x[k] - REFINEMENT_BOX * width).max(lower),
+                (centre_x[k] + REFINEMENT_BOX * width).min(upper),
+            );
+        }
+        let refined_problem = problem.with_space(narrow.build()?);
+        let refinement = IdealPointMethod::new(self.solver.clone(), self.weights.clone())
+            .with_ideal_point(outcome.ideal.clone())?;
+        let refined = {
+            let before = spent;
+            // The refinement's curve continues the compromise run's.
+            let offset = convergence
+                .last()
+                .map_or(0, |point: &ConvergencePoint| point.evaluations);
+            let best_before = start.0;
+            let mut watch_refinement = |generation: &Generation<'_>| {
+                if let Some(best) = generation.best
+                    && best.feasible()
+                {
+                    convergence.push(ConvergencePoint {
+                        evaluations: offset + generation.evaluations,
+                        distance: best.value().min(best_before),
+                    });
+                }
+                observer(&Progress {
+                    stage: Stage::Refinement,
+                    evaluations: before + generation.evaluations,
+                    budget,
+                    best: generation.best_value(),
+                });
+                Control::Continue
+            };
+            self.ideal_point(&refinement, &refined_problem, &mut watch_refinement)?
+        };
+        spent += refined.evaluations;
+        invalid += refined.invalid_evaluations;
+        let chosen = if refined.compromise.feasible() && refined.distance < start.0 {
+            refined_problem.design_of(&refined.compromise.x)
+        } else {
+            centre
+        };
+
+        // The reported designs, checked in the time domain.
         let verify = |assessment: &Assessment| -> Result<Assessment> {
             if problem.fidelity() == Fidelity::TimeDomain {
                 Ok(assessment.clone())
@@ -366,39 +410,22 @@ impl DesignStudy {
                     .assess(&assessment.design)
             }
         };
+        let initial = problem.assess(problem.reference())?;
+        let compromise = problem.assess(&chosen)?;
         let verified = [verify(&initial)?, verify(&compromise)?];
-
-        let (mut front, mut front_verified, mut rejected) = (Vec::new(), Vec::new(), 0);
-        let (mut front_spent, mut front_invalid) = (0, 0);
-        if self.front_evaluations > 0 {
-            let mut watch_front = |generation: &Generation<'_>| {
-                observer(&Progress {
-                    stage: Stage::Front,
-                    evaluations: spent + generation.evaluations,
-                    budget,
-                    best: None,
-                });
-                Control::Continue
-            };
-            let archive = self.front(problem, &mut watch_front)?;
-            front_spent = archive.evaluations;
-            front_invalid = archive.invalid_evaluations;
-            let mut pairs = Vec::new();
-            for solution in archive.archive.iter().filter(|s| s.feasible()) {
-                let assessed = problem.assess(&space.decode(&solution.x))?;
-                let checked = verify(&assessed)?;
-                if assessed.feasible() && checked.feasible() {
-                    pairs.push((assessed, checked));
-                } else {
-                    rejected += 1;
-                }
-            }
-            pairs.sort_by(|a, b| a.0.total_mass.total_cmp(&b.0.total_mass));
-            for (assessed, checked) in pairs {
-                front.push(assessed);
-                front_verified.push(checked);
+        let mut pairs = Vec::new();
+        let mut rejected = 0;
+        for solution in archive.iter().filter(|s| s.feasible()) {
+            let assessed = problem.assess(&problem.design_of(&solution.x))?;
+            let checked = verify(&assessed)?;
+            if assessed.feasible() && checked.feasible() {
+                pairs.push((assessed, checked));
+            } else {
+                rejected += 1;
             }
         }
+        pairs.sort_by(|a, b| a.0.total_mass.total_cmp(&b.0.total_mass));
+        let (front, front_verified) = pairs.into_iter().unzip();
         Ok(StudyResult {
             ideal,
             initial_distance: distance(&initial.objectives),
@@ -410,8 +437,8 @@ impl DesignStudy {
             front_verified,
             front_rejected: rejected,
             convergence,
-            evaluations: spent + front_spent,
-            invalid_evaluations: invalid + front_invalid,
+            evaluations: spent,
+            invalid_evaluations: invalid,
         })
     }
 

@@ -122,11 +122,11 @@ impl Design {
         rad_per_s_to_rpm(self.spin_rate)
     }
 
-    /// The nearest design whose dimensions make a rotor (d3 < d2 < d1,
-    /// 2·h3 ≤ h1 ≤ h2): the shape an infeasible design is evaluated with,
-    /// so that its objectives stay finite and its constraint values say
-    /// how far it is from a real rotor. A real rotor is returned unchanged.
-    pub(crate) fn repaired(&self) -> Design {
+    /// The nearest design whose dimensions make a rotor (d3 < d2 < d1 with
+    /// a 0.1 % gap, 2·h3 ≤ h1 ≤ h2): d2 and d3 pulled inside the diameters
+    /// around them, the plates thinned to fit the rim, the shaft lengthened
+    /// to the rim. A real rotor is returned unchanged.
+    pub fn repaired(&self) -> Design {
         /// The smallest gap kept between nested diameters, as a fraction.
         const GAP: f64 = 1e-3;
         let mut d = self.dimensions;
@@ -240,6 +240,16 @@ impl DesignSpace {
     /// The free values of `design`, in design-vector order.
     pub fn encode(&self, design: &Design) -> Vec<f64> {
         self.free.iter().map(|&v| design.value(v)).collect()
+    }
+
+    /// `design` with each free value clamped into its bounds.
+    pub fn clamp(&self, design: &Design) -> Design {
+        let mut clamped = *design;
+        for (k, &variable) in self.free.iter().enumerate() {
+            let (lower, upper) = (self.bounds.lower()[k], self.bounds.upper()[k]);
+            clamped.set(variable, design.value(variable).clamp(lower, upper));
+        }
+        clamped
     }
 
     /// Whether `design`'s free values lie in their bounds and its fixed
@@ -397,6 +407,26 @@ mod tests {
             .build()
             .unwrap_err();
         assert!(error.to_string().starts_with("h2 = -1"), "{error}");
+    }
+
+    #[test]
+    fn clamp_holds_free_values_in_their_bounds_and_leaves_fixed_ones() {
+        let space = DesignSpace::fixed_at(reference())
+            .free(Variable::D1, 0.2, 0.6)
+            .free(Variable::Damping, 1.0, 100.0)
+            .build()
+            .unwrap();
+        let mut design = reference();
+        design.dimensions.d1 = 0.9;
+        design.damping = -3.0;
+        let clamped = space.clamp(&design);
+        assert!(space.contains(&clamped));
+        assert!((clamped.dimensions.d1 - 0.6).abs() < 1e-15);
+        assert!((clamped.damping - 1.0).abs() < 1e-15);
+        assert_eq!(
+            clamped.dimensions.h2.to_bits(),
+            design.dimensions.h2.to_bits()
+        );
     }
 
     #[test]
