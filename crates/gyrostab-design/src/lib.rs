@@ -77,6 +77,6 @@ pub use problem::{
     StabiliserProblemBuilder,
 };
 pub use seas::{DEFAULT_COMPONENTS, DEFAULT_CUTOFF, DesignSea};
-pub use sizing::{RULE_OF_THUMB, Sizing, SizingSettings, size};
+pub use sizing::{MAX_ROUNDS, RULE_OF_THUMB, Sizing, SizingSettings, size};
 pub use study::{ConvergencePoint, DesignStudy, DesignStudyBuilder, Progress, Stage, StudyResult};
 pub use variables::{Design, DesignSpace, DesignSpaceBuilder, Variable, VariableRange};

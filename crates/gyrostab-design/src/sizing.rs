@@ -18,6 +18,11 @@ pub const RULE_OF_THUMB: [f64; 2] = [0.3, 0.45];
 pub struct Sizing {
     /// The target roll reduction (by standard deviation), as a fraction.
     pub target: f64,
+    /// The target the last search ran with: above `target` when the
+    /// time-domain check of a screened search fell short of it.
+    pub screened_target: f64,
+    /// Searches made (one, or more after a shortfall).
+    pub rounds: usize,
     /// The lightest design found, assessed as the problem assesses.
     pub design: Assessment,
     /// The same design assessed in the time domain.
@@ -44,6 +49,9 @@ impl Sizing {
         self.verified.feasible() && self.verified.reduction >= self.target
     }
 }
+
+/// Searches [`size`] makes at most when screening.
+pub const MAX_ROUNDS: usize = 4;
 
 /// Settings of [`size`]: the colony, budget and seed of its BFO run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -87,8 +95,10 @@ impl Problem for LightestRotor<'_> {
 /// The lightest design of `problem`'s space whose weighted roll reduction
 /// (by standard deviation) reaches `target`, every other constraint of the
 /// problem holding — the precession limit among them. The search runs at
-/// the problem's fidelity; the design found is assessed again in the time
-/// domain ([`Sizing::verified`]).
+/// the problem's fidelity. A screened design is assessed again in the time
+/// domain ([`Sizing::verified`]); if its measured reduction falls short of
+/// the target, the search runs again with the screened target raised by
+/// the shortfall, up to [`MAX_ROUNDS`] searches.
 ///
 /// ```no_run
 /// use gyrostab_design::{size, presets, DesignSpace, Fidelity, SizingSettings, StabiliserProblem};
@@ -102,7 +112,7 @@ impl Problem for LightestRotor<'_> {
 ///     .fidelity(Fidelity::FrequencyDomain)
 ///     .build()?;
 /// let sizing = size(&problem, 0.6, SizingSettings::default())?;
-/// assert!(sizing.design.reduction >= 0.6);
+/// assert!(sizing.design.reduction >= sizing.screened_target && sizing.verified_feasible());
 /// # Ok::<(), gyrostab_design::DesignError>(())
 /// ```
 ///
@@ -118,7 +128,6 @@ pub fn size(problem: &StabiliserProblem, target: f64, settings: SizingSettings) 
             expected: "a fraction between 0 and 1",
         });
     }
-    let constrained = problem.with_reduction_range(Some(target), None)?;
     let solver = Bfo::builder()
         .population(settings.population)
         .tumble(Tumble::Differential {
@@ -132,32 +141,52 @@ pub fn size(problem: &StabiliserProblem, target: f64, settings: SizingSettings) 
         .lifetime(Lifetime::BudgetShare)
         .max_evaluations(settings.evaluations)
         .build()?;
-    let objective = LightestRotor(&constrained);
-    #[cfg(feature = "rayon")]
-    let result = solver.run_parallel(&objective, settings.seed)?;
-    #[cfg(not(feature = "rayon"))]
-    let result = solver.run(&objective, settings.seed)?;
-    if !result.best.feasible() {
-        return Err(DesignError::NoFeasibleDesign {
-            violation: result.best.violation,
-        });
-    }
-    let design = constrained.design_of(&result.best.x);
-    let assessed = constrained.assess(&design)?;
-    let verified = if constrained.fidelity() == Fidelity::TimeDomain {
-        assessed.clone()
-    } else {
-        constrained
-            .with_fidelity(Fidelity::TimeDomain)
-            .assess(&design)?
+    let time_domain = problem.with_fidelity(Fidelity::TimeDomain);
+    // Screening predicts the reduction, the time domain measures it: when
+    // the measured one falls short, the screened target is raised by the
+    // shortfall and the search runs again (at most MAX_ROUNDS times).
+    let mut screened_target = target;
+    let mut evaluations = 0;
+    let mut rounds = 0;
+    let (assessed, verified) = loop {
+        rounds += 1;
+        let constrained = problem.with_reduction_range(Some(screened_target), None)?;
+        let objective = LightestRotor(&constrained);
+        #[cfg(feature = "rayon")]
+        let result = solver.run_parallel(&objective, settings.seed)?;
+        #[cfg(not(feature = "rayon"))]
+        let result = solver.run(&objective, settings.seed)?;
+        evaluations += result.evaluations;
+        if !result.best.feasible() {
+            return Err(DesignError::NoFeasibleDesign {
+                violation: result.best.violation,
+            });
+        }
+        let design = constrained.design_of(&result.best.x);
+        let assessed = constrained.assess(&design)?;
+        if problem.fidelity() == Fidelity::TimeDomain {
+            break (assessed.clone(), assessed);
+        }
+        let verified = time_domain
+            .with_reduction_range(Some(target), None)?
+            .assess(&design)?;
+        let shortfall = target - verified.reduction;
+        if shortfall <= 0.0 || rounds == MAX_ROUNDS || screened_target + shortfall >= 1.0 {
+            break (assessed, verified);
+        }
+        // A small margin beyond the shortfall, so the next round does not
+        // land just under the target again.
+        screened_target += shortfall + 0.002;
     };
     let displacement_mass = problem.displacement_mass();
     Ok(Sizing {
         target,
+        screened_target,
+        rounds,
         design: assessed,
         verified,
         displacement_mass,
         rule_of_thumb: RULE_OF_THUMB.map(|per_kg| per_kg * displacement_mass),
-        evaluations: result.evaluations,
+        evaluations,
     })
 }

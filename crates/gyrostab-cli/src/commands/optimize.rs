@@ -150,8 +150,9 @@ fn stage_label(stage: Stage, names: &[&str; 3]) -> String {
             "ideal point: {}",
             names.get(objective).copied().unwrap_or("objective")
         ),
-        Stage::Compromise => "compromise and refinement (eq. 48)".to_owned(),
+        Stage::Compromise => "compromise (eq. 48)".to_owned(),
         Stage::Front => "Pareto front".to_owned(),
+        Stage::Refinement => "refining the compromise".to_owned(),
     }
 }
 

@@ -25,6 +25,8 @@ struct SizeDocument {
     version: &'static str,
     fidelity: &'static str,
     target_reduction_std: f64,
+    screened_target_reduction_std: f64,
+    rounds: usize,
     evaluations: usize,
     seed: u64,
     displacement_kg: f64,
@@ -83,6 +85,8 @@ pub fn run(args: &SizeArgs) -> Result<CommandOutput, CliError> {
             version: env!("CARGO_PKG_VERSION"),
             fidelity: fidelity_name(problem.fidelity()),
             target_reduction_std: 100.0 * args.target,
+            screened_target_reduction_std: 100.0 * sizing.screened_target,
+            rounds: sizing.rounds,
             evaluations: sizing.evaluations,
             seed: settings.seed,
             displacement_kg: displacement,
@@ -98,11 +102,21 @@ pub fn run(args: &SizeArgs) -> Result<CommandOutput, CliError> {
     } else {
         let mut text = String::new();
         text.push_str(&format!(
-            "the lightest rotor reaching {:.0} % roll reduction by std ({} units, searched in the {} domain, {} evaluations, seed {}):\n",
+            "the lightest rotor reaching {:.0} % roll reduction by std ({} units, searched in the {} domain, {} evaluations in {} search{}{}, seed {}):\n",
             100.0 * args.target,
             problem.unit_count(),
             fidelity_name(problem.fidelity()),
             sizing.evaluations,
+            sizing.rounds,
+            if sizing.rounds == 1 { "" } else { "es" },
+            if sizing.rounds == 1 {
+                String::new()
+            } else {
+                format!(
+                    ", the last screening for {:.2} % to make up the time domain's shortfall",
+                    100.0 * sizing.screened_target
+                )
+            },
             settings.seed
         ));
         text.push_str(&design_table(&[("design", &design)]));
