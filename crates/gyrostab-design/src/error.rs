@@ -3,7 +3,7 @@
 use thiserror::Error;
 
 /// What can go wrong when a design problem is set up or solved.
-#[derive(Debug, Error)]
+#[derive(Debug, Clone, PartialEq, Error)]
 pub enum DesignError {
     /// A setting is out of its range.
     #[error("{field} = {value}: must be {expected}")]

@@ -80,6 +80,10 @@ pub enum Error {
     #[cfg(feature = "sim")]
     #[error(transparent)]
     Sim(#[from] gyrostab_sim::SimError),
+    /// From the design layer.
+    #[cfg(feature = "design")]
+    #[error(transparent)]
+    Design(#[from] gyrostab_design::DesignError),
 }
 
 /// Result alias with the facade's [`Error`].
@@ -100,4 +104,9 @@ pub mod prelude {
     };
     #[cfg(feature = "sim")]
     pub use crate::sim::{self, Comparison, Sea, Simulation, monte_carlo};
+    #[cfg(feature = "design")]
+    pub use crate::design::{
+        self, Design, DesignSea, DesignSpace, DesignStudy, Fidelity, StabiliserProblem, Variable,
+        size,
+    };
 }
