@@ -360,20 +360,7 @@ impl StabiliserProblemBuilder {
                 positive(field, value)?;
             }
         }
-        for (field, bound) in [
-            ("min_reduction", self.reduction_range[0]),
-            ("max_reduction", self.reduction_range[1]),
-        ] {
-            if let Some(value) = bound
-                && !(value.is_finite() && value < 1.0)
-            {
-                return Err(DesignError::InvalidSetting {
-                    field,
-                    value,
-                    expected: "a finite fraction below 1",
-                });
-            }
-        }
+        check_reduction_range(self.reduction_range)?;
         if let Some(growth) = self.envelope_growth {
             non_negative("envelope_growth", growth)?;
         }
@@ -499,17 +486,7 @@ impl StabiliserProblem {
     /// [`DesignError::InvalidSetting`] for a bound that is not a finite
     /// fraction below 1.
     pub fn with_reduction_range(&self, min: Option<f64>, max: Option<f64>) -> Result<Self> {
-        for (field, bound) in [("min_reduction", min), ("max_reduction", max)] {
-            if let Some(value) = bound
-                && !(value.is_finite() && value < 1.0)
-            {
-                return Err(DesignError::InvalidSetting {
-                    field,
-                    value,
-                    expected: "a finite fraction below 1",
-                });
-            }
-        }
+        check_reduction_range([min, max])?;
         let mut problem = self.clone();
         problem.reduction_range = [min, max];
         problem.constraint_names = problem.active_constraints();
@@ -951,6 +928,23 @@ impl StabiliserProblem {
         // fidelity; at another fidelity the time-domain-only entries differ.
         values
     }
+}
+
+/// The bounds on the weighted reduction, if set, must be finite fractions
+/// below 1.
+fn check_reduction_range([min, max]: [Option<f64>; 2]) -> Result<()> {
+    for (field, bound) in [("min_reduction", min), ("max_reduction", max)] {
+        if let Some(value) = bound
+            && !(value.is_finite() && value < 1.0)
+        {
+            return Err(DesignError::InvalidSetting {
+                field,
+                value,
+                expected: "a finite fraction below 1",
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The expected largest |β| of a Gaussian narrow-band precession of

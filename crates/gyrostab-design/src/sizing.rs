@@ -2,11 +2,12 @@
 //! out a target share of the roll with its precession within limits, set
 //! beside the rule of thumb of commercial units.
 
-use gyrostab_bfo::{Bfo, Bounds, Lifetime, MoveRule, Problem, StepSize, Tumble};
+use gyrostab_bfo::{Bounds, Problem};
 
 use crate::assessment::Assessment;
 use crate::error::{DesignError, Result};
 use crate::problem::{Fidelity, StabiliserProblem};
+use crate::study::single_objective_solver;
 
 /// Angular momentum per kg of displacement that commercial gyro
 /// stabilisers provide, N m s/kg (DESIGN.md: 0.3–0.45; e.g. the Seakeeper
@@ -128,19 +129,7 @@ pub fn size(problem: &StabiliserProblem, target: f64, settings: SizingSettings) 
             expected: "a fraction between 0 and 1",
         });
     }
-    let solver = Bfo::builder()
-        .population(settings.population)
-        .tumble(Tumble::Differential {
-            line_probability: 0.3,
-        })
-        .moves(MoveRule::Greedy)
-        .step(StepSize::LinearDecreasing {
-            start: 0.05,
-            end: 1e-4,
-        })
-        .lifetime(Lifetime::BudgetShare)
-        .max_evaluations(settings.evaluations)
-        .build()?;
+    let solver = single_objective_solver(settings.population, settings.evaluations)?;
     let time_domain = problem.with_fidelity(Fidelity::TimeDomain);
     // Screening predicts the reduction, the time domain measures it: when
     // the measured one falls short, the screened target is raised by the

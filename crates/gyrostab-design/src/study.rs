@@ -189,19 +189,7 @@ impl DesignStudyBuilder {
     /// [`DesignError::Bfo`] for a colony or budget the optimiser refuses,
     /// or weights that are negative or do not sum to 1.
     pub fn build(self) -> Result<DesignStudy> {
-        let solver = Bfo::builder()
-            .population(self.population)
-            .tumble(Tumble::Differential {
-                line_probability: 0.3,
-            })
-            .moves(MoveRule::Greedy)
-            .step(StepSize::LinearDecreasing {
-                start: 0.05,
-                end: 1e-4,
-            })
-            .lifetime(Lifetime::BudgetShare)
-            .max_evaluations(self.evaluations_per_run)
-            .build()?;
+        let solver = single_objective_solver(self.population, self.evaluations_per_run)?;
         let pareto = ParetoBfo::builder()
             .population(self.population)
             .tumble(Tumble::Differential {
@@ -222,6 +210,26 @@ impl DesignStudyBuilder {
             parallel: self.parallel,
         })
     }
+}
+
+/// The single-objective BFO of every design run: differential tumbles,
+/// greedy moves, a step shrinking from 5 % to 0.01 % of the box, lifetimes
+/// cut to the budget (`docs/bfo.md`'s advice for smooth engineering
+/// problems).
+pub(crate) fn single_objective_solver(population: usize, evaluations: usize) -> Result<Bfo> {
+    Ok(Bfo::builder()
+        .population(population)
+        .tumble(Tumble::Differential {
+            line_probability: 0.3,
+        })
+        .moves(MoveRule::Greedy)
+        .step(StepSize::LinearDecreasing {
+            start: 0.05,
+            end: 1e-4,
+        })
+        .lifetime(Lifetime::BudgetShare)
+        .max_evaluations(evaluations)
+        .build()?)
 }
 
 impl DesignStudy {
