@@ -3,42 +3,16 @@
 //! designs are still checked in the time domain) and read its JSON, exit
 //! codes and files.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
 use serde_json::Value;
 
-fn run_in(directory: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gyrostab"))
-        .args(args)
-        .current_dir(directory)
-        .output()
-        .expect("the binary runs")
-}
+#[path = "common.rs"]
+mod common;
 
-fn stdout_json(output: &Output) -> Value {
-    assert!(
-        output.status.success(),
-        "exit {:?}, stderr: {}",
-        output.status.code(),
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).expect("standard output is one JSON document")
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
+use common::{entries, run_in, stderr, stdout_json, write};
 
 /// The built-in case with a tiny budget, screened in the frequency domain,
 /// on 60 s records.
 const TINY: &str = "fidelity = \"frequency\"\nduration_s = 60\n\n[study]\npopulation = 8\nevaluations_per_run = 24\nfront_evaluations = 40\narchive = 12\n";
-
-fn write(directory: &Path, name: &str, text: &str) -> PathBuf {
-    let path = directory.join(name);
-    std::fs::write(&path, text).unwrap();
-    path
-}
 
 fn number(value: &Value, field: &str) -> f64 {
     value[field]
@@ -257,18 +231,6 @@ fn a_malformed_design_file_exits_2_naming_the_file_line_and_field() {
             assert!(output.stdout.is_empty());
         }
     }
-}
-
-fn entries(directory: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(directory)
-        .map(|entries| {
-            entries
-                .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
-    names.sort();
-    names
 }
 
 #[test]

@@ -2,37 +2,13 @@
 //! and read its exit code, standard output and files.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use serde_json::Value;
 
-/// The binary under test (Cargo builds it for this package's tests).
-fn gyrostab() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_gyrostab"))
-}
+#[path = "common.rs"]
+mod common;
 
-/// Runs `gyrostab args…` in `directory`.
-fn run_in(directory: &Path, args: &[&str]) -> Output {
-    gyrostab()
-        .args(args)
-        .current_dir(directory)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout_json(output: &Output) -> Value {
-    assert!(
-        output.status.success(),
-        "exit {:?}, stderr: {}",
-        output.status.code(),
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).expect("standard output is one JSON document")
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
+use common::{entries, gyrostab, run_in, stderr, stdout_json, write};
 
 fn repository_file(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -162,12 +138,6 @@ fn reproduce_json_holds_every_experiment_and_writes_the_plots() {
     }
 }
 
-fn write_config(directory: &Path, text: &str) -> PathBuf {
-    let path = directory.join("scenario.toml");
-    std::fs::write(&path, text).unwrap();
-    path
-}
-
 #[test]
 fn a_malformed_config_exits_2_naming_the_file_line_and_field() {
     let directory = tempfile::tempdir().unwrap();
@@ -204,7 +174,7 @@ fn a_malformed_config_exits_2_naming_the_file_line_and_field() {
         ),
     ];
     for (text, location, field) in cases {
-        let config = write_config(directory.path(), text);
+        let config = write(directory.path(), "scenario.toml", text);
         let output = run_in(
             directory.path(),
             &["simulate", "--config", config.to_str().unwrap()],
@@ -255,25 +225,13 @@ fn bad_options_exit_2() {
     }
 }
 
-fn entries(directory: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(directory)
-        .map(|entries| {
-            entries
-                .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
-    names.sort();
-    names
-}
-
 #[test]
 fn no_partial_output_file_is_left_behind() {
     let directory = tempfile::tempdir().unwrap();
     let csv = directory.path().join("series");
 
     // Bad input: nothing is written at all.
-    let config = write_config(directory.path(), "duration_s = -1\n");
+    let config = write(directory.path(), "scenario.toml", "duration_s = -1\n");
     let output = run_in(
         directory.path(),
         &[

@@ -9,12 +9,9 @@
 //! so a file needs to say only what differs. `examples/simulate.toml` at the
 //! top of the workspace lists every key with its meaning.
 
-use std::path::{Path, PathBuf};
-
 use serde::{Deserialize, Serialize};
 
-use crate::error::{FieldError, InputError};
-use crate::location;
+use crate::source::{InputFile, Source};
 
 /// A whole scenario file.
 #[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
@@ -268,93 +265,20 @@ pub struct SeaConfig {
     pub cutoff_rad_s: Option<f64>,
 }
 
+impl InputFile for Config {
+    const NAME: &'static str = "scenario";
+}
+
 /// A parsed scenario file with the text it came from, to point errors at
 /// their lines.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ConfigSource {
-    /// The file's path, if read from one.
-    pub path: Option<PathBuf>,
-    /// The text.
-    pub text: String,
-    /// The parsed configuration.
-    pub config: Config,
-}
-
-impl ConfigSource {
-    /// The built-in scenario: every section at its default.
-    pub fn built_in() -> Self {
-        Self {
-            path: None,
-            text: String::new(),
-            config: Config::default(),
-        }
-    }
-
-    /// Parses `text` (read from `path`, for messages).
-    ///
-    /// # Errors
-    /// An [`InputError`] with the line and column of the TOML error and
-    /// the key at that place.
-    pub fn parse(path: Option<&Path>, text: String) -> Result<Self, InputError> {
-        match toml::from_str::<Config>(&text) {
-            Ok(config) => Ok(Self {
-                path: path.map(Path::to_path_buf),
-                text,
-                config,
-            }),
-            Err(error) => {
-                let offset = error.span().map(|span| span.start);
-                let position = offset.map(|offset| location::position(&text, offset));
-                let key = offset
-                    .and_then(|offset| location::key_at(&text, offset))
-                    .unwrap_or_else(|| "(document)".to_owned());
-                Err(InputError::in_file(
-                    path.map(Path::to_path_buf),
-                    position,
-                    FieldError::new(key, error.message().trim_end().to_owned()),
-                ))
-            }
-        }
-    }
-
-    /// Reads and parses the file at `path`.
-    ///
-    /// # Errors
-    /// An [`InputError`] naming the file if it cannot be read or parsed.
-    pub fn load(path: &Path) -> Result<Self, InputError> {
-        let text = std::fs::read_to_string(path).map_err(|error| InputError {
-            file: Some(path.to_path_buf()),
-            position: None,
-            field: None,
-            message: format!("cannot read the scenario file: {error}"),
-        })?;
-        Self::parse(Some(path), text)
-    }
-
-    /// `path` if given, else the built-in scenario.
-    ///
-    /// # Errors
-    /// As [`ConfigSource::load`].
-    pub fn load_or_built_in(path: Option<&Path>) -> Result<Self, InputError> {
-        path.map_or_else(|| Ok(Self::built_in()), Self::load)
-    }
-
-    /// An error of the field `key` (dotted), placed at its line in the
-    /// file (or at its section's, or the file's start, if it is not
-    /// written there).
-    pub fn error(&self, error: FieldError) -> InputError {
-        let position = self.path.as_ref().map(|_| {
-            let path: Vec<&str> = error.key.split('.').collect();
-            location::locate(&self.text, &path)
-        });
-        InputError::in_file(self.path.clone(), position, error)
-    }
-}
+pub type ConfigSource = Source<Config>;
 
 #[cfg(test)]
 mod tests {
+    use std::path::Path;
+
     use super::*;
-    use crate::error::Position;
+    use crate::error::{FieldError, Position};
 
     #[test]
     fn a_full_file_parses() {

@@ -11,10 +11,8 @@
 //! keys are refused. `examples/optimize.toml` at the top of the workspace
 //! lists every key.
 
-use std::path::{Path, PathBuf};
-
 use gyrostab_design::{
-    DesignError, DesignSea, DesignSpace, DesignStudy, DesignStudyBuilder, Drive, Fidelity,
+    Design, DesignError, DesignSea, DesignSpace, DesignStudy, DesignStudyBuilder, Drive, Fidelity,
     InstallationSpace, Material, PrecessionLimit, SpeedObjective, StabiliserProblem, Variable,
     VariableRange, presets,
 };
@@ -23,8 +21,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::{SeaConfig, SeaKind, VesselConfig};
 use crate::error::{FieldError, InputError};
-use crate::location;
 use crate::scenario::{SeaSetup, resolve_sea, resolve_vessel};
+use crate::source::{InputFile, Source};
 
 /// The built-in study's colony size.
 pub const DEFAULT_POPULATION: usize = 16;
@@ -223,28 +221,81 @@ pub struct DesignSeaConfig {
     pub cutoff_rad_s: Option<f64>,
 }
 
+/// One `T` per decision variable, under its file key: the values of a
+/// design (SI, the rotor speed in rpm) in `[reference]` and in the
+/// reports, or each variable's range in `[variables]`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct PerVariable<T> {
+    /// Rim outer diameter D1, m.
+    pub d1_m: T,
+    /// Rim inner diameter D2, m.
+    pub d2_m: T,
+    /// Shaft diameter D3, m.
+    pub d3_m: T,
+    /// Rim axial length H1, m.
+    pub h1_m: T,
+    /// Shaft length H2, m.
+    pub h2_m: T,
+    /// End plate thickness H3, m.
+    pub h3_m: T,
+    /// Rotor speed, rpm.
+    pub rotor_rpm: T,
+    /// Precession damping C, N m s/rad.
+    pub damping_n_m_s_per_rad: T,
+}
+
+impl<T> PerVariable<T> {
+    /// The entry of `variable` (its key is [`variable_key`]).
+    pub fn get(&self, variable: Variable) -> &T {
+        match variable {
+            Variable::D1 => &self.d1_m,
+            Variable::D2 => &self.d2_m,
+            Variable::D3 => &self.d3_m,
+            Variable::H1 => &self.h1_m,
+            Variable::H2 => &self.h2_m,
+            Variable::H3 => &self.h3_m,
+            Variable::RotorSpeed => &self.rotor_rpm,
+            Variable::Damping => &self.damping_n_m_s_per_rad,
+        }
+    }
+}
+
+impl PerVariable<f64> {
+    /// The values of `design`, the rotor speed in rpm.
+    pub fn of(design: &Design) -> Self {
+        Self {
+            d1_m: design.dimensions.d1,
+            d2_m: design.dimensions.d2,
+            d3_m: design.dimensions.d3,
+            h1_m: design.dimensions.h1,
+            h2_m: design.dimensions.h2,
+            h3_m: design.dimensions.h3,
+            rotor_rpm: design.rotor_rpm(),
+            damping_n_m_s_per_rad: design.damping,
+        }
+    }
+
+    /// The design of these values, the rotor speed in rad/s.
+    pub fn design(&self) -> Design {
+        Design {
+            dimensions: RotorDimensions {
+                d1: self.d1_m,
+                d2: self.d2_m,
+                d3: self.d3_m,
+                h1: self.h1_m,
+                h2: self.h2_m,
+                h3: self.h3_m,
+            },
+            spin_rate: rpm_to_rad_per_s(self.rotor_rpm),
+            damping: self.damping_n_m_s_per_rad,
+        }
+    }
+}
+
 /// `[reference]`: the initial design (default the stand-in's rotor, see
 /// [`presets::jh750_reference_design`]).
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct ReferenceConfig {
-    /// Rim outer diameter D1, m.
-    pub d1_m: f64,
-    /// Rim inner diameter D2, m.
-    pub d2_m: f64,
-    /// Shaft diameter D3, m.
-    pub d3_m: f64,
-    /// Rim axial length H1, m.
-    pub h1_m: f64,
-    /// Shaft length H2, m.
-    pub h2_m: f64,
-    /// End plate thickness H3, m.
-    pub h3_m: f64,
-    /// Rotor speed, rpm.
-    pub rotor_rpm: f64,
-    /// Precession damping C, N m s/rad.
-    pub damping_n_m_s_per_rad: f64,
-}
+pub type ReferenceConfig = PerVariable<f64>;
 
 /// A variable's setting: a fixed value, or `[lower, upper]`.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
@@ -258,26 +309,7 @@ pub enum RangeConfig {
 
 /// `[variables]`: each variable fixed or free (default: every variable
 /// free in [`presets::jh750_full_space`]'s bounds).
-#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct VariablesConfig {
-    /// D1, m.
-    pub d1_m: Option<RangeConfig>,
-    /// D2, m.
-    pub d2_m: Option<RangeConfig>,
-    /// D3, m.
-    pub d3_m: Option<RangeConfig>,
-    /// H1, m.
-    pub h1_m: Option<RangeConfig>,
-    /// H2, m.
-    pub h2_m: Option<RangeConfig>,
-    /// H3, m.
-    pub h3_m: Option<RangeConfig>,
-    /// Rotor speed, rpm.
-    pub rotor_rpm: Option<RangeConfig>,
-    /// Precession damping C, N m s/rad.
-    pub damping_n_m_s_per_rad: Option<RangeConfig>,
-}
+pub type VariablesConfig = PerVariable<Option<RangeConfig>>;
 
 /// `[study]`.
 #[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
@@ -311,96 +343,12 @@ pub fn variable_key(variable: Variable) -> &'static str {
     }
 }
 
-impl VariablesConfig {
-    fn get(&self, variable: Variable) -> Option<RangeConfig> {
-        match variable {
-            Variable::D1 => self.d1_m,
-            Variable::D2 => self.d2_m,
-            Variable::D3 => self.d3_m,
-            Variable::H1 => self.h1_m,
-            Variable::H2 => self.h2_m,
-            Variable::H3 => self.h3_m,
-            Variable::RotorSpeed => self.rotor_rpm,
-            Variable::Damping => self.damping_n_m_s_per_rad,
-        }
-    }
+impl InputFile for DesignConfig {
+    const NAME: &'static str = "design";
 }
 
 /// A parsed design file with the text it came from.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DesignSource {
-    /// The file's path, if read from one.
-    pub path: Option<PathBuf>,
-    /// The text.
-    pub text: String,
-    /// The parsed file.
-    pub config: DesignConfig,
-}
-
-impl DesignSource {
-    /// The built-in case.
-    pub fn built_in() -> Self {
-        Self {
-            path: None,
-            text: String::new(),
-            config: DesignConfig::default(),
-        }
-    }
-
-    /// Parses `text` (read from `path`, for messages).
-    ///
-    /// # Errors
-    /// An [`InputError`] with the line and column of the TOML error and
-    /// the key there.
-    pub fn parse(path: Option<&Path>, text: String) -> Result<Self, InputError> {
-        match toml::from_str::<DesignConfig>(&text) {
-            Ok(config) => Ok(Self {
-                path: path.map(Path::to_path_buf),
-                text,
-                config,
-            }),
-            Err(error) => {
-                let offset = error.span().map(|span| span.start);
-                let position = offset.map(|offset| location::position(&text, offset));
-                let key = offset
-                    .and_then(|offset| location::key_at(&text, offset))
-                    .unwrap_or_else(|| "(document)".to_owned());
-                Err(InputError::in_file(
-                    path.map(Path::to_path_buf),
-                    position,
-                    FieldError::new(key, error.message().trim_end().to_owned()),
-                ))
-            }
-        }
-    }
-
-    /// `path` if given, else the built-in case.
-    ///
-    /// # Errors
-    /// An [`InputError`] naming the file if it cannot be read or parsed.
-    pub fn load_or_built_in(path: Option<&Path>) -> Result<Self, InputError> {
-        let Some(path) = path else {
-            return Ok(Self::built_in());
-        };
-        let text = std::fs::read_to_string(path).map_err(|error| InputError {
-            file: Some(path.to_path_buf()),
-            position: None,
-            field: None,
-            message: format!("cannot read the design file: {error}"),
-        })?;
-        Self::parse(Some(path), text)
-    }
-
-    /// An error of the field `key` (dotted, array elements by index),
-    /// placed at its line in the file.
-    pub fn error(&self, error: FieldError) -> InputError {
-        let position = self.path.as_ref().map(|_| {
-            let path: Vec<&str> = error.key.split('.').collect();
-            location::locate(&self.text, &path)
-        });
-        InputError::in_file(self.path.clone(), position, error)
-    }
-}
+pub type DesignSource = Source<DesignConfig>;
 
 /// A [`DesignError`] of a setting, its library field translated into the
 /// file's key by `keys` (the library's name, the file's dotted key);
@@ -483,18 +431,7 @@ pub fn resolve(
                     format!("must be positive, got {}", r.rotor_rpm),
                 )));
             }
-            gyrostab_design::Design {
-                dimensions: RotorDimensions {
-                    d1: r.d1_m,
-                    d2: r.d2_m,
-                    d3: r.d3_m,
-                    h1: r.h1_m,
-                    h2: r.h2_m,
-                    h3: r.h3_m,
-                },
-                spin_rate: rpm_to_rad_per_s(r.rotor_rpm),
-                damping: r.damping_n_m_s_per_rad,
-            }
+            r.design()
         }
     };
 
@@ -717,7 +654,7 @@ fn study_key(error: &DesignError, settings: &StudySettings) -> &'static str {
 /// variable the file names fixed or freed as it says.
 fn resolve_space(
     variables: Option<&VariablesConfig>,
-    reference: &gyrostab_design::Design,
+    reference: &Design,
 ) -> Result<DesignSpace, FieldError> {
     let defaults = presets::jh750_full_space()
         .build()
@@ -729,7 +666,7 @@ fn resolve_space(
             Variable::RotorSpeed => rpm_to_rad_per_s(value),
             _ => value,
         };
-        match variables.and_then(|v| v.get(variable)) {
+        match variables.and_then(|v| *v.get(variable)) {
             Some(RangeConfig::Fixed(value)) => {
                 if !(value.is_finite() && value > 0.0) {
                     return Err(FieldError::new(
@@ -850,6 +787,8 @@ fn resolve_seas(
 
 #[cfg(test)]
 mod tests {
+    use std::path::Path;
+
     use super::*;
     use crate::error::Position;
 

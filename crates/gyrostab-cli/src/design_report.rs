@@ -5,28 +5,12 @@
 use gyrostab_design::{Assessment, SeaPerformance};
 use serde::Serialize;
 
+use crate::design_config::PerVariable;
 use crate::report::table::{Align, Table, number};
 
-/// The decision variables, SI but the rotor speed in rpm.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct VariablesReport {
-    /// Rim outer diameter D1, m.
-    pub d1_m: f64,
-    /// Rim inner diameter D2, m.
-    pub d2_m: f64,
-    /// Shaft diameter D3, m.
-    pub d3_m: f64,
-    /// Rim axial length H1, m.
-    pub h1_m: f64,
-    /// Shaft length H2, m.
-    pub h2_m: f64,
-    /// End plate thickness H3, m.
-    pub h3_m: f64,
-    /// Rotor speed, rpm.
-    pub rotor_rpm: f64,
-    /// Precession damping C, N m s/rad.
-    pub damping_n_m_s_per_rad: f64,
-}
+/// The decision variables, SI but the rotor speed in rpm: the same keys
+/// and units as a design file's `[reference]`.
+pub type VariablesReport = PerVariable<f64>;
 
 /// The quantities that follow from the geometry and speed.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -139,30 +123,13 @@ impl SeaReport {
     }
 }
 
-impl VariablesReport {
-    /// The variables of `assessment`'s design.
-    pub fn of(assessment: &Assessment) -> Self {
-        let d = &assessment.design;
-        Self {
-            d1_m: d.dimensions.d1,
-            d2_m: d.dimensions.d2,
-            d3_m: d.dimensions.d3,
-            h1_m: d.dimensions.h1,
-            h2_m: d.dimensions.h2,
-            h3_m: d.dimensions.h3,
-            rotor_rpm: d.rotor_rpm(),
-            damping_n_m_s_per_rad: d.damping,
-        }
-    }
-}
-
 impl DesignReport {
     /// The report of `assessment`, for a vessel of `displacement_mass` kg.
     pub fn of(assessment: &Assessment, displacement_mass: f64) -> Self {
         let rotor = &assessment.rotor;
         Self {
             fidelity: fidelity_name(assessment.fidelity),
-            variables: VariablesReport::of(assessment),
+            variables: VariablesReport::of(&assessment.design),
             derived: DerivedReport {
                 rotor_mass_kg: rotor.mass,
                 total_mass_kg: assessment.total_mass,

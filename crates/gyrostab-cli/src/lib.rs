@@ -20,7 +20,8 @@
 //! The crate is the binary and the modules it is made of, one idea each:
 //! the scenario file ([`config`], [`location`] of its keys, [`presets`]),
 //! the design file of `optimize` and `size` ([`design_config`]) and what
-//! they report of a design ([`design_report`]),
+//! they report of a design ([`design_report`]), either file kept with its
+//! text to place errors ([`source`]),
 //! its resolution into a checked [`scenario`] and its [`seas`], the
 //! reported [`summary`] of a run, the [`paper`]'s published figures, the
 //! [`report`] tables and CSV, [`plot`]s and the commands' [`figures`],
@@ -59,6 +60,7 @@ pub mod progress;
 pub mod report;
 pub mod scenario;
 pub mod seas;
+pub mod source;
 pub mod summary;
 
 use std::ffi::OsString;

@@ -528,45 +528,51 @@ fn human_report(
         headers.push((format!("{} optimised", row.sea), Align::Right));
     }
     let mut table = Table::new(headers);
-    let with_paper = |ours: String, paper: Option<f64>, decimals: usize| match paper {
-        Some(value) => format!("{ours} ({})", number(Some(value), decimals)),
-        None => ours,
+    // Each row holds the initial and the optimised design's figure per sea,
+    // each followed by the paper's when there is one.
+    let push_pair = |cells: &mut Vec<String>,
+                     [initial, optimised]: [String; 2],
+                     paper: Option<[f64; 2]>,
+                     decimals: usize| {
+        for (ours, theirs) in [(initial, 0), (optimised, 1)] {
+            cells.push(match paper {
+                Some(paper) => format!("{ours} ({})", number(Some(paper[theirs]), decimals)),
+                None => ours,
+            });
+        }
     };
     let mut fitness = vec!["Fitness (distance, eq. 48)".to_owned()];
     let mut efficiency = vec!["Anti-rolling efficiency [%]".to_owned()];
     let mut envelope = vec!["HF band envelope area [N m s]".to_owned()];
     for row in table2 {
         let paper = row.paper;
-        fitness.push(with_paper(
-            number(Some(result.initial_distance), 4),
-            paper.map(|p| p.initial_fitness),
+        push_pair(
+            &mut fitness,
+            [
+                number(Some(result.initial_distance), 4),
+                number(Some(result.compromise_distance), 4),
+            ],
+            paper.map(|p| [p.initial_fitness, p.optimised_fitness]),
             4,
-        ));
-        fitness.push(with_paper(
-            number(Some(result.compromise_distance), 4),
-            paper.map(|p| p.optimised_fitness),
-            4,
-        ));
-        efficiency.push(with_paper(
-            number(Some(row.initial_reduction_std), 2),
-            paper.map(|p| p.initial_efficiency),
+        );
+        push_pair(
+            &mut efficiency,
+            [
+                number(Some(row.initial_reduction_std), 2),
+                number(Some(row.optimised_reduction_std), 2),
+            ],
+            paper.map(|p| [p.initial_efficiency, p.optimised_efficiency]),
             2,
-        ));
-        efficiency.push(with_paper(
-            number(Some(row.optimised_reduction_std), 2),
-            paper.map(|p| p.optimised_efficiency),
+        );
+        push_pair(
+            &mut envelope,
+            [
+                number(row.initial_envelope_area, 1),
+                number(row.optimised_envelope_area, 1),
+            ],
+            paper.map(|p| [p.initial_envelope_area, p.optimised_envelope_area]),
             2,
-        ));
-        envelope.push(with_paper(
-            number(row.initial_envelope_area, 1),
-            paper.map(|p| p.initial_envelope_area),
-            2,
-        ));
-        envelope.push(with_paper(
-            number(row.optimised_envelope_area, 1),
-            paper.map(|p| p.optimised_envelope_area),
-            2,
-        ));
+        );
     }
     table.push(fitness);
     table.push(efficiency);

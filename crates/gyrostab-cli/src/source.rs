@@ -1,0 +1,102 @@
+//! A TOML input file kept with the text it came from, so that an error
+//! found while parsing it, or later while resolving a value of it, points
+//! at its line: the scenario file of `simulate`, `sweep`, `spectrum` and
+//! `reproduce` ([`crate::config::ConfigSource`]) and the design file of
+//! `optimize` and `size` ([`crate::design_config::DesignSource`]).
+
+use std::path::{Path, PathBuf};
+
+use serde::de::DeserializeOwned;
+
+use crate::error::{FieldError, InputError};
+use crate::location;
+
+/// A kind of input file: its parsed form, what a missing file stands for,
+/// and its name in messages.
+pub trait InputFile: DeserializeOwned + Default {
+    /// What the file is called in messages (`scenario`, `design`).
+    const NAME: &'static str;
+}
+
+/// A parsed input file with the text it came from, to point errors at
+/// their lines.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Source<C> {
+    /// The file's path, if read from one.
+    pub path: Option<PathBuf>,
+    /// The text.
+    pub text: String,
+    /// The parsed file.
+    pub config: C,
+}
+
+impl<C: InputFile> Source<C> {
+    /// The built-in case: every section at its default.
+    pub fn built_in() -> Self {
+        Self {
+            path: None,
+            text: String::new(),
+            config: C::default(),
+        }
+    }
+
+    /// Parses `text` (read from `path`, for messages).
+    ///
+    /// # Errors
+    /// An [`InputError`] with the line and column of the TOML error and
+    /// the key at that place.
+    pub fn parse(path: Option<&Path>, text: String) -> Result<Self, InputError> {
+        match toml::from_str::<C>(&text) {
+            Ok(config) => Ok(Self {
+                path: path.map(Path::to_path_buf),
+                text,
+                config,
+            }),
+            Err(error) => {
+                let offset = error.span().map(|span| span.start);
+                let position = offset.map(|offset| location::position(&text, offset));
+                let key = offset
+                    .and_then(|offset| location::key_at(&text, offset))
+                    .unwrap_or_else(|| "(document)".to_owned());
+                Err(InputError::in_file(
+                    path.map(Path::to_path_buf),
+                    position,
+                    FieldError::new(key, error.message().trim_end().to_owned()),
+                ))
+            }
+        }
+    }
+
+    /// Reads and parses the file at `path`.
+    ///
+    /// # Errors
+    /// An [`InputError`] naming the file if it cannot be read or parsed.
+    pub fn load(path: &Path) -> Result<Self, InputError> {
+        let text = std::fs::read_to_string(path).map_err(|error| InputError {
+            file: Some(path.to_path_buf()),
+            position: None,
+            field: None,
+            message: format!("cannot read the {} file: {error}", C::NAME),
+        })?;
+        Self::parse(Some(path), text)
+    }
+
+    /// `path` if given, else the built-in case.
+    ///
+    /// # Errors
+    /// As [`Source::load`].
+    pub fn load_or_built_in(path: Option<&Path>) -> Result<Self, InputError> {
+        path.map_or_else(|| Ok(Self::built_in()), Self::load)
+    }
+
+    /// An error of the field `key` (dotted, array elements by index),
+    /// placed at its line in the file (or at its section's, or the file's
+    /// start, if it is not written there).
+    pub fn error(&self, error: FieldError) -> InputError {
+        let position = self.path.as_ref().map(|_| {
+            let path: Vec<&str> = error.key.split('.').collect();
+            location::locate(&self.text, &path)
+        });
+        InputError::in_file(self.path.clone(), position, error)
+    }
+}
