@@ -208,24 +208,20 @@ fn the_reported_front_is_non_dominated_and_every_design_meets_every_constraint()
 
 #[test]
 fn the_chosen_design_varies_little_over_optimiser_seeds() {
-    // Rim diameter and length, speed and damping free. The eq. 48 distance
-    // is flat along the trade-off between reduction and mass (its change
-    // is second order in the reduction's), so the chosen reduction settles
-    // only once the distance has converged to about 1e-4.
-    let reference = presets::jh750_reference_design();
-    let space = DesignSpace::fixed_at(reference)
-        .free(Variable::D1, 0.25, 0.45)
-        .free(Variable::H1, 0.03, 0.12)
-        .free(Variable::RotorSpeed, 314.0, 942.0)
-        .free(Variable::Damping, 5.0, 200.0)
-        .build()
-        .unwrap();
+    // Every variable free. The rotor's shape gives eq. 48 two basins (a
+    // thick short rim, a thin long one) and one compromise run finds the
+    // better only about two times in five: the study keeps the best of
+    // eight. Within the basin the distance is flat along the trade-off
+    // between reduction and mass, so the chosen reduction still moves by
+    // a point or so with the seed.
+    let space = presets::jh750_full_space().build().unwrap();
     let screened = problem(space, Fidelity::FrequencyDomain, &[0, 1]);
     let mut reductions = Vec::new();
     let mut verified = Vec::new();
     for seed in 1..=5 {
         let study = DesignStudy::builder()
-            .evaluations_per_run(3000)
+            .evaluations_per_run(2000)
+            .restarts(8)
             .front_evaluations(0)
             .seed(seed)
             .build()

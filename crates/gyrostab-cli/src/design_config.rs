@@ -26,12 +26,17 @@ use crate::source::{InputFile, Source};
 
 /// The built-in study's colony size.
 pub const DEFAULT_POPULATION: usize = 16;
-/// The built-in study's evaluations per single-objective run (five runs:
-/// one per objective for the ideal point, the compromise and its
-/// refinement).
-pub const DEFAULT_EVALUATIONS_PER_RUN: usize = 300;
-/// The built-in study's evaluations of the Pareto front.
-pub const DEFAULT_FRONT_EVALUATIONS: usize = 600;
+/// The built-in study's evaluations per single-objective run when
+/// screening in the frequency domain (the default): three runs for the
+/// ideal point, the compromise and its restarts, the refinement.
+pub const DEFAULT_EVALUATIONS_PER_RUN: usize = 2000;
+/// The built-in study's compromise runs when screening, the best kept.
+pub const DEFAULT_RESTARTS: usize = 8;
+/// The built-in study's evaluations of the Pareto front when screening.
+pub const DEFAULT_FRONT_EVALUATIONS: usize = 4000;
+/// The same three in the time domain, where an evaluation costs fifty
+/// times more: a budget that finishes within a minute on two cores.
+pub const TIME_DOMAIN_BUDGET: (usize, usize, usize) = (300, 1, 600);
 /// The built-in study's archive capacity (designs on the front).
 pub const DEFAULT_ARCHIVE: usize = 40;
 /// The built-in study's weights of eq. 48 (reduction, mass, speed).
@@ -317,9 +322,14 @@ pub type VariablesConfig = PerVariable<Option<RangeConfig>>;
 pub struct StudyConfig {
     /// Bacteria in the colony (default 16).
     pub population: Option<usize>,
-    /// Evaluations of each single-objective run (default 300).
+    /// Evaluations of each single-objective run (default 2000 screening,
+    /// 300 in the time domain).
     pub evaluations_per_run: Option<usize>,
-    /// Evaluations of the Pareto front (default 600; 0 skips it).
+    /// Compromise runs from independent seeds, the best kept (default 8
+    /// screening, 1 in the time domain).
+    pub restarts: Option<usize>,
+    /// Evaluations of the Pareto front (default 4000 screening, 600 in the
+    /// time domain; 0 skips it).
     pub front_evaluations: Option<usize>,
     /// Designs kept on the front (default 40).
     pub archive: Option<usize>,
@@ -382,6 +392,8 @@ pub struct StudySettings {
     pub population: usize,
     /// Evaluations of each single-objective run.
     pub evaluations_per_run: usize,
+    /// Compromise runs, the best kept.
+    pub restarts: usize,
     /// Evaluations of the Pareto front.
     pub front_evaluations: usize,
     /// Designs kept on the front.
@@ -398,6 +410,7 @@ impl StudySettings {
         DesignStudy::builder()
             .population(self.population)
             .evaluations_per_run(self.evaluations_per_run)
+            .restarts(self.restarts)
             .front_evaluations(self.front_evaluations)
             .archive(self.archive)
             .weights(self.weights)
@@ -614,12 +627,19 @@ pub fn resolve(
     })?;
 
     let study = config.study.clone().unwrap_or_default();
+    let (per_run, restarts, front) = match problem.fidelity() {
+        Fidelity::FrequencyDomain => (
+            DEFAULT_EVALUATIONS_PER_RUN,
+            DEFAULT_RESTARTS,
+            DEFAULT_FRONT_EVALUATIONS,
+        ),
+        Fidelity::TimeDomain => TIME_DOMAIN_BUDGET,
+    };
     let settings = StudySettings {
         population: study.population.unwrap_or(DEFAULT_POPULATION),
-        evaluations_per_run: study
-            .evaluations_per_run
-            .unwrap_or(DEFAULT_EVALUATIONS_PER_RUN),
-        front_evaluations: study.front_evaluations.unwrap_or(DEFAULT_FRONT_EVALUATIONS),
+        evaluations_per_run: study.evaluations_per_run.unwrap_or(per_run),
+        restarts: study.restarts.unwrap_or(restarts),
+        front_evaluations: study.front_evaluations.unwrap_or(front),
         archive: study.archive.unwrap_or(DEFAULT_ARCHIVE),
         weights: study.weights.unwrap_or(DEFAULT_WEIGHTS),
         seed: study.seed.unwrap_or(1),
@@ -643,6 +663,8 @@ fn study_key(error: &DesignError, settings: &StudySettings) -> &'static str {
         "study.population"
     } else if text.contains("archive") {
         "study.archive"
+    } else if text.contains("restarts") {
+        "study.restarts"
     } else if settings.evaluations_per_run < settings.population {
         "study.evaluations_per_run"
     } else {
@@ -818,8 +840,10 @@ mod tests {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/optimize.toml");
         let text = std::fs::read_to_string(&path).unwrap();
         let source = DesignSource::parse(Some(&path), text).unwrap();
-        let example = resolve(&source, Fidelity::TimeDomain).unwrap();
-        let built_in = resolve(&DesignSource::built_in(), Fidelity::TimeDomain).unwrap();
+        // `optimize`'s default fidelity, which the example's study settings
+        // are written for.
+        let example = resolve(&source, Fidelity::FrequencyDomain).unwrap();
+        let built_in = resolve(&DesignSource::built_in(), Fidelity::FrequencyDomain).unwrap();
         assert_eq!(example.settings, built_in.settings);
         assert_eq!(example.problem.space(), built_in.problem.space());
         assert_eq!(example.problem.reference(), built_in.problem.reference());

@@ -107,6 +107,7 @@ pub struct DesignStudy {
     weights: Weights,
     evaluations_per_run: usize,
     front_evaluations: usize,
+    restarts: usize,
     seed: u64,
     parallel: bool,
 }
@@ -117,6 +118,7 @@ pub struct DesignStudyBuilder {
     population: usize,
     evaluations_per_run: usize,
     front_evaluations: usize,
+    restarts: usize,
     archive: usize,
     weights: Vec<f64>,
     seed: u64,
@@ -128,6 +130,7 @@ impl Default for DesignStudyBuilder {
         Self {
             population: 16,
             evaluations_per_run: 600,
+            restarts: 1,
             front_evaluations: 1200,
             archive: 40,
             weights: vec![0.6, 0.2, 0.2],
@@ -170,6 +173,16 @@ impl DesignStudyBuilder {
         self
     }
 
+    /// Independent compromise runs, each from its own seed, the best kept
+    /// (default 1). The rotor's shape gives eq. 48 more than one basin (a
+    /// thick short rim, a thin long one): each run finds the better one
+    /// only with some probability, and the best of several finds it far
+    /// more often.
+    pub fn restarts(mut self, restarts: usize) -> Self {
+        self.restarts = restarts;
+        self
+    }
+
     /// The optimiser's seed (default 1).
     pub fn seed(mut self, seed: u64) -> Self {
         self.seed = seed;
@@ -189,6 +202,13 @@ impl DesignStudyBuilder {
     /// [`DesignError::Bfo`] for a colony or budget the optimiser refuses,
     /// or weights that are negative or do not sum to 1.
     pub fn build(self) -> Result<DesignStudy> {
+        if self.restarts == 0 {
+            return Err(DesignError::InvalidSetting {
+                field: "restarts",
+                value: 0.0,
+                expected: "at least 1",
+            });
+        }
         let solver = single_objective_solver(self.population, self.evaluations_per_run)?;
         let pareto = ParetoBfo::builder()
             .population(self.population)
@@ -206,6 +226,7 @@ impl DesignStudyBuilder {
             weights: Weights::new(self.weights)?,
             evaluations_per_run: self.evaluations_per_run,
             front_evaluations: self.front_evaluations,
+            restarts: self.restarts,
             seed: self.seed,
             parallel: self.parallel,
         })
@@ -238,11 +259,11 @@ impl DesignStudy {
         DesignStudyBuilder::default()
     }
 
-    /// The whole budget of evaluations: five single-objective runs (three
-    /// for the ideal point, the compromise and its refinement) and the
-    /// front's.
+    /// The whole budget of evaluations: the single-objective runs (three
+    /// for the ideal point, the compromise and its restarts, the
+    /// refinement) and the front's.
     pub fn budget(&self) -> usize {
-        5 * self.evaluations_per_run + self.front_evaluations
+        (4 + self.restarts) * self.evaluations_per_run + self.front_evaluations
     }
 
     /// Runs the study on `problem`, calling `observer` after every
@@ -300,7 +321,7 @@ impl DesignStudy {
                 });
                 Control::Continue
             };
-            self.ideal_point(&method, problem, &mut watch)?
+            self.ideal_point(&method, problem, self.seed, &mut watch)?
         };
         spent += outcome.evaluations;
         invalid += outcome.invalid_evaluations;
@@ -314,6 +335,39 @@ impl DesignStudy {
                 .sum::<f64>()
                 .sqrt()
         };
+
+        // Restarts of the compromise from other seeds, the best kept.
+        let mut best_compromise = (
+            if outcome.compromise.feasible() {
+                outcome.distance
+            } else {
+                f64::INFINITY
+            },
+            outcome.compromise.x.clone(),
+        );
+        let restart = IdealPointMethod::new(self.solver.clone(), self.weights.clone())
+            .with_ideal_point(outcome.ideal.clone())?;
+        for run in 1..self.restarts {
+            let before = spent;
+            let mut watch_restart = |generation: &Generation<'_>| {
+                observer(&Progress {
+                    stage: Stage::Compromise,
+                    evaluations: before + generation.evaluations,
+                    budget,
+                    best: generation.best_value(),
+                });
+                Control::Continue
+            };
+            let seed = self
+                .seed
+                .wrapping_add((run as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+            let result = self.ideal_point(&restart, problem, seed, &mut watch_restart)?;
+            spent += result.evaluations;
+            invalid += result.invalid_evaluations;
+            if result.compromise.feasible() && result.distance < best_compromise.0 {
+                best_compromise = (result.distance, result.compromise.x);
+            }
+        }
 
         // 3. The Pareto front.
         let archive = if self.front_evaluations > 0 {
@@ -340,10 +394,7 @@ impl DesignStudy {
         // than one basin (a thick short rim, a thin long one): the
         // compromise is searched again in a box of ±5 % of each range
         // around the best point known so far.
-        let mut start = (outcome.distance, outcome.compromise.x.clone());
-        if !outcome.compromise.feasible() {
-            start.0 = f64::INFINITY;
-        }
+        let mut start = best_compromise;
         for solution in archive.iter().filter(|s| s.feasible()) {
             let d = distance(&solution.objectives);
             if d < start.0 {
@@ -398,7 +449,12 @@ impl DesignStudy {
                 });
                 Control::Continue
             };
-            self.ideal_point(&refinement, &refined_problem, &mut watch_refinement)?
+            self.ideal_point(
+                &refinement,
+                &refined_problem,
+                self.seed,
+                &mut watch_refinement,
+            )?
         };
         spent += refined.evaluations;
         invalid += refined.invalid_evaluations;
@@ -454,14 +510,15 @@ impl DesignStudy {
         &self,
         method: &IdealPointMethod,
         problem: &StabiliserProblem,
+        seed: u64,
         watch: &mut dyn FnMut(&Generation<'_>) -> Control,
     ) -> Result<gyrostab_bfo::IdealPointResult> {
         #[cfg(feature = "rayon")]
         if self.parallel {
-            return Ok(method.run_parallel_observed(problem, self.seed, &mut &mut *watch)?);
+            return Ok(method.run_parallel_observed(problem, seed, &mut &mut *watch)?);
         }
         let _ = self.parallel;
-        Ok(method.run_observed(problem, self.seed, &mut &mut *watch)?)
+        Ok(method.run_observed(problem, seed, &mut &mut *watch)?)
     }
 
     fn front(

@@ -91,6 +91,11 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 /// The types most programs need, and the layer modules, in one `use`.
 pub mod prelude {
+    #[cfg(feature = "design")]
+    pub use crate::design::{
+        self, Design, DesignSea, DesignSpace, DesignStudy, Fidelity, StabiliserProblem, Variable,
+        size,
+    };
     #[cfg(feature = "gyro")]
     pub use crate::gyro::{self, DoubleGyro, GyroUnit, Rotor, RotorDimensions};
     #[cfg(feature = "hydro")]
@@ -104,9 +109,4 @@ pub mod prelude {
     };
     #[cfg(feature = "sim")]
     pub use crate::sim::{self, Comparison, Sea, Simulation, monte_carlo};
-    #[cfg(feature = "design")]
-    pub use crate::design::{
-        self, Design, DesignSea, DesignSpace, DesignStudy, Fidelity, StabiliserProblem, Variable,
-        size,
-    };
 }

@@ -192,7 +192,7 @@ pub fn run_study(
 /// failed study or output.
 pub fn run(args: &OptimizeArgs) -> Result<CommandOutput, CliError> {
     let source = DesignSource::load_or_built_in(args.config.as_deref())?;
-    let case = resolve(&source, Fidelity::TimeDomain)?;
+    let case = resolve(&source, Fidelity::FrequencyDomain)?;
     let mut settings = case.settings;
     if let Some(seed) = args.seed {
         settings.seed = seed;
