@@ -35,6 +35,31 @@
 //! assert!(reduction.by_standard_deviation > 0.5);
 //! # Ok::<(), gyrostab::Error>(())
 //! ```
+//!
+//! Sizing: the lightest rotor pair that takes out half of the roll in the
+//! paper's Table 1 seas with the precession off its stops, screened in the
+//! frequency domain and checked in the time domain:
+//! ```
+//! use gyrostab::design::{presets, size, Fidelity, PrecessionLimit, SizingSettings, StabiliserProblem};
+//!
+//! let problem = StabiliserProblem::builder()
+//!     .vessel(&gyrostab::hydro::presets::jh750_stand_in())
+//!     .frame_inertia(presets::JH750_FRAME_INERTIA)
+//!     .seas(presets::table1_seas()?)
+//!     .precession_limit(PrecessionLimit::time_on_stops(0.02)?)
+//!     .reference(presets::jh750_reference_design())
+//!     .space(presets::jh750_full_space().build()?)
+//!     .fidelity(Fidelity::FrequencyDomain)
+//!     .build()?;
+//! let sizing = size(&problem, 0.5, SizingSettings { evaluations: 800, ..Default::default() })?;
+//! println!(
+//!     "{:.1} kg of rotors, {:.2} N m s of h0 per kg of displacement (rule of thumb 0.3–0.45)",
+//!     sizing.design.total_mass,
+//!     sizing.angular_momentum_per_displacement()
+//! );
+//! assert!(sizing.design.reduction >= 0.5 && sizing.design.feasible());
+//! # Ok::<(), gyrostab::Error>(())
+//! ```
 
 #[cfg(feature = "bfo")]
 pub use gyrostab_bfo as bfo;
