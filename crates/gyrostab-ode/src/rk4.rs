@@ -89,6 +89,37 @@ impl Rk4 {
     }
 }
 
+/// A stage evaluation of [`rk4_step`]: the right-hand side, checked (any
+/// closure) or not ([`Unchecked`]).
+trait Stage<const N: usize> {
+    /// `f(t, y)`, or the error of a failed check.
+    fn at(&mut self, t: f64, y: &SVector<f64, N>) -> Result<SVector<f64, N>>;
+}
+
+impl<const N: usize, F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>>> Stage<N> for F {
+    #[inline(always)]
+    fn at(&mut self, t: f64, y: &SVector<f64, N>) -> Result<SVector<f64, N>> {
+        self(t, y)
+    }
+}
+
+/// The unchecked right-hand side as a stage of the hot loop, always
+/// inlined: a closure called for three stages is often kept out of line
+/// when the right-hand side is large (a coupled simulation's), and its call
+/// and spills then cost as much as the arithmetic (about 20 % of a 150 s
+/// double-gyro simulation). Written out instead as bare calls in one
+/// function, the stages let the compiler hoist a small system's time-only
+/// work (the three `sin(ωt)` of a step) ahead of them, and that step took
+/// about 10 % longer; through this method it keeps the order of the stages.
+struct Unchecked<'a, S: ?Sized>(&'a S);
+
+impl<const N: usize, S: OdeSystem<N> + ?Sized> Stage<N> for Unchecked<'_, S> {
+    #[inline(always)]
+    fn at(&mut self, t: f64, y: &SVector<f64, N>) -> Result<SVector<f64, N>> {
+        Ok(unchecked(self.0, t, y))
+    }
+}
+
 /// One RK4 step of length `h` from `(t, y)` whose first stage `k1` is known.
 /// `evaluate` is the right-hand side, checked or not.
 #[inline(always)]
@@ -97,33 +128,13 @@ fn rk4_step<const N: usize>(
     y: &SVector<f64, N>,
     k1: &SVector<f64, N>,
     h: f64,
-    mut evaluate: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>>,
+    mut evaluate: impl Stage<N>,
 ) -> Result<SVector<f64, N>> {
     let half = 0.5 * h;
-    let k2 = evaluate(t + half, &(y + k1 * half))?;
-    let k3 = evaluate(t + half, &(y + k2 * half))?;
-    let k4 = evaluate(t + h, &(y + k3 * h))?;
+    let k2 = evaluate.at(t + half, &(y + k1 * half))?;
+    let k3 = evaluate.at(t + half, &(y + k2 * half))?;
+    let k4 = evaluate.at(t + h, &(y + k3 * h))?;
     Ok(y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
-}
-
-/// [`rk4_step`] with the unchecked right-hand side, written out without a
-/// closure so that the compiler inlines every stage into the integration
-/// loop (a closure called three times is often kept out of line, and its
-/// call and spills then cost as much as a small right-hand side). The same
-/// operations in the same order: the same result bit for bit.
-#[inline(always)]
-fn rk4_step_unchecked<const N: usize, S: OdeSystem<N> + ?Sized>(
-    system: &S,
-    t: f64,
-    y: &SVector<f64, N>,
-    k1: &SVector<f64, N>,
-    h: f64,
-) -> SVector<f64, N> {
-    let half = 0.5 * h;
-    let k2 = unchecked(system, t + half, &(y + k1 * half));
-    let k3 = unchecked(system, t + half, &(y + k2 * half));
-    let k4 = unchecked(system, t + h, &(y + k3 * h));
-    y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
 }
 
 /// The right-hand side without the finiteness check, for the hot loop: a
@@ -210,7 +221,7 @@ impl Integrator for Rk4 {
             };
             let h = t_next - t;
             let k1 = unchecked(system, t, &y);
-            let y_next = rk4_step_unchecked(system, t, &y, &k1, h);
+            let y_next = rk4_step(t, &y, &k1, h, Unchecked(system))?;
             stats.rhs_evaluations += 4;
             if !y_next.iter().all(|v| v.is_finite()) {
                 return Err(diagnose(system, t, &y, h, &y_next));
@@ -223,9 +234,15 @@ impl Integrator for Rk4 {
             };
             let evaluations = &mut stats.rhs_evaluations;
             let terminal = driver.on_step(&step, |time| {
-                rk4_step(t, &y, &k1, time - t, |stage_time, state| {
-                    evaluate(system, stage_time, state, evaluations)
-                })
+                rk4_step(
+                    t,
+                    &y,
+                    &k1,
+                    time - t,
+                    |stage_time: f64, state: &SVector<f64, N>| {
+                        evaluate(system, stage_time, state, evaluations)
+                    },
+                )
             })?;
             if let Some(hit) = terminal {
                 return Ok(Outcome {
