@@ -34,7 +34,7 @@ pub const DEFAULT_EVALUATIONS_PER_RUN: usize = 2000;
 pub const DEFAULT_RESTARTS: usize = 8;
 /// The built-in study's evaluations of the Pareto front when screening.
 pub const DEFAULT_FRONT_EVALUATIONS: usize = 4000;
-/// The same three in the time domain, where an evaluation costs fifty
+/// The same three in the time domain, where an evaluation costs some thirty
 /// times more: a budget that finishes within a minute on two cores.
 pub const TIME_DOMAIN_BUDGET: (usize, usize, usize) = (300, 1, 600);
 /// The built-in study's archive capacity (designs on the front).

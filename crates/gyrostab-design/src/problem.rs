@@ -24,7 +24,7 @@ pub enum Fidelity {
     #[default]
     TimeDomain,
     /// The linearised model's roll standard deviation in each sea's
-    /// spectrum ([`FrequencyResponse`]): a thousand times cheaper, blind
+    /// spectrum ([`FrequencyResponse`]): some thirty times cheaper, blind
     /// to the stops — fast screening, to be checked in the time domain.
     FrequencyDomain,
 }
