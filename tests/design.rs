@@ -3,7 +3,7 @@
 //! constraints re-checked from scratch, and the optimum's spread over
 //! optimiser seeds.
 
-use gyrostab::bfo::{Bfo, Bounds, Lifetime, MoveRule, Problem, StepSize, Tumble};
+use gyrostab::bfo::{Bfo, Lifetime, MoveRule, SingleObjective, StepSize, Tumble};
 use gyrostab::design::{
     Design, DesignSpace, DesignStudy, Fidelity, PrecessionLimit, StabiliserProblem, Variable,
     presets,
@@ -45,23 +45,6 @@ fn damping_only(lower: f64, upper: f64) -> DesignSpace {
         .unwrap()
 }
 
-/// 1 − S alone, the one objective that moves when only C is free.
-struct OneMinusReduction<'a>(&'a StabiliserProblem);
-
-impl Problem for OneMinusReduction<'_> {
-    fn bounds(&self) -> &Bounds {
-        self.0.bounds()
-    }
-    fn constraints(&self) -> usize {
-        self.0.constraints()
-    }
-    fn evaluate(&self, x: &[f64], objectives: &mut [f64], constraints: &mut [f64]) {
-        let mut all = [0.0; 3];
-        self.0.evaluate(x, &mut all, constraints);
-        objectives[0] = all[0];
-    }
-}
-
 /// The best feasible 1 − S over a uniform grid of C.
 fn grid_optimum(problem: &StabiliserProblem, lower: f64, upper: f64, points: usize) -> (f64, f64) {
     let mut best = (f64::NAN, f64::INFINITY);
@@ -94,7 +77,9 @@ fn bfo_optimum(problem: &StabiliserProblem, evaluations: usize) -> (f64, f64) {
         .max_evaluations(evaluations)
         .build()
         .unwrap();
-    let result = solver.run(&OneMinusReduction(problem), 7).unwrap();
+    // 1 − S alone: the one objective that moves when only C is free.
+    let one_minus_reduction = SingleObjective::new(problem, 0).unwrap();
+    let result = solver.run(&one_minus_reduction, 7).unwrap();
     assert!(result.best.feasible());
     (result.best.x[0], result.best.value())
 }

@@ -16,7 +16,7 @@
 use crate::error::{BfoError, Result};
 use crate::executor::{Executor, Serial};
 use crate::observer::Observer;
-use crate::problem::{Problem, SingleObjectiveOf, with_scratch};
+use crate::problem::{Problem, SingleObjective, with_scratch};
 use crate::single::Bfo;
 use crate::solution::Solution;
 
@@ -55,6 +55,27 @@ impl Weights {
     /// The weights.
     pub fn as_slice(&self) -> &[f64] {
         &self.0
+    }
+
+    /// The weighted distance of eq. 48 of the objectives `objectives` to
+    /// the ideal point `ideal`, { Σ_j α_j [f_j − f_j*]² }^{1/2} (the three
+    /// slices of one length).
+    ///
+    /// ```
+    /// use gyrostab_bfo::Weights;
+    /// let weights = Weights::new(vec![0.25, 0.75])?;
+    /// // √(0.25·(3 − 1)² + 0.75·(6 − 0)²) = √28.
+    /// assert!((weights.distance(&[3.0, 6.0], &[1.0, 0.0]) - 28f64.sqrt()).abs() < 1e-15);
+    /// # Ok::<(), gyrostab_bfo::BfoError>(())
+    /// ```
+    pub fn distance(&self, objectives: &[f64], ideal: &[f64]) -> f64 {
+        objectives
+            .iter()
+            .zip(ideal)
+            .zip(&self.0)
+            .map(|((f, f_star), alpha)| alpha * (f - f_star) * (f - f_star))
+            .sum::<f64>()
+            .sqrt()
     }
 }
 
@@ -267,7 +288,7 @@ impl IdealPointMethod {
             None => {
                 let mut ideal = Vec::with_capacity(m);
                 for objective in 0..m {
-                    let single = Adapter::Single(SingleObjectiveOf { problem, objective });
+                    let single = Adapter::Single(SingleObjective::of(problem, objective));
                     let result = solve(&single, run_seed(objective))?;
                     evaluations += result.evaluations;
                     invalid_evaluations += result.invalid_evaluations;
@@ -280,7 +301,7 @@ impl IdealPointMethod {
         let distance_problem = Adapter::Distance(WeightedDistance {
             problem,
             ideal: &ideal,
-            weights,
+            weights: &self.weights,
         });
         let result = solve(&distance_problem, run_seed(m))?;
         evaluations += result.evaluations + 1;
@@ -316,7 +337,7 @@ impl IdealPointMethod {
 pub(crate) struct WeightedDistance<'a, P: ?Sized> {
     problem: &'a P,
     ideal: &'a [f64],
-    weights: &'a [f64],
+    weights: &'a Weights,
 }
 
 impl<P: Problem + ?Sized> Problem for WeightedDistance<'_, P> {
@@ -332,13 +353,7 @@ impl<P: Problem + ?Sized> Problem for WeightedDistance<'_, P> {
     fn evaluate(&self, x: &[f64], objectives: &mut [f64], constraints: &mut [f64]) {
         with_scratch(self.problem.objectives(), |f| {
             self.problem.evaluate(x, f, constraints);
-            objectives[0] = f
-                .iter()
-                .zip(self.ideal)
-                .zip(self.weights)
-                .map(|((fj, ideal), alpha)| alpha * (fj - ideal) * (fj - ideal))
-                .sum::<f64>()
-                .sqrt();
+            objectives[0] = self.weights.distance(f, self.ideal);
         });
     }
 }
@@ -346,7 +361,7 @@ impl<P: Problem + ?Sized> Problem for WeightedDistance<'_, P> {
 /// The two derived problems behind one type, so both can go to the same
 /// solver call.
 pub(crate) enum Adapter<'a, P: ?Sized> {
-    Single(SingleObjectiveOf<'a, P>),
+    Single(SingleObjective<'a, P>),
     Distance(WeightedDistance<'a, P>),
 }
 
@@ -408,10 +423,11 @@ mod tests {
             }
         }
         let p = Two(Bounds::uniform(1, 0.0, 10.0).unwrap());
+        let weights = Weights::new(vec![0.25, 0.75]).unwrap();
         let d = WeightedDistance {
             problem: &p,
             ideal: &[1.0, 0.0],
-            weights: &[0.25, 0.75],
+            weights: &weights,
         };
         let mut f = [0.0];
         d.evaluate(&[3.0], &mut f, &mut []);

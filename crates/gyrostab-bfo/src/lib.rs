@@ -137,7 +137,7 @@ pub use error::{BfoError, Result};
 pub use ideal_point::{IdealPointMethod, IdealPointResult, Weights};
 pub use observer::{Control, Generation, NoObserver, Observer};
 pub use pareto::{ParetoBfo, ParetoSettings};
-pub use problem::{FnProblem, Problem};
+pub use problem::{FnProblem, Problem, SingleObjective};
 pub use settings::{BfoSettings, Lifetime, MoveRule, StepSize, Swarming, Tumble};
 pub use single::Bfo;
 pub use solution::{BfoResult, ParetoResult, Solution, Stop};

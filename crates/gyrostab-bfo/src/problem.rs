@@ -1,6 +1,7 @@
 //! The problem a user hands to the optimisers.
 
 use crate::bounds::Bounds;
+use crate::error::{BfoError, Result};
 
 /// An optimisation problem: minimise one or more objectives over a box,
 /// subject to inequality constraints `g_k(x) ≤ 0`.
@@ -131,14 +132,50 @@ pub(crate) fn assess(objectives: &[f64], constraints: &[f64]) -> (f64, bool) {
 }
 
 /// One objective of a multi-objective problem, seen as a single-objective
-/// problem with the same constraints (the ideal-point method solves each
-/// in turn).
-pub(crate) struct SingleObjectiveOf<'a, P: ?Sized> {
-    pub problem: &'a P,
-    pub objective: usize,
+/// problem with the same bounds and constraints (the ideal-point method
+/// solves each in turn; a user may minimise one objective the same way).
+///
+/// ```
+/// use gyrostab_bfo::{problems::Zdt, Problem, SingleObjective};
+/// let zdt1 = Zdt::zdt1(3)?;
+/// let second = SingleObjective::new(&zdt1, 1)?;
+/// let (mut all, mut one) = ([0.0; 2], [0.0]);
+/// zdt1.evaluate(&[0.2, 0.5, 0.5], &mut all, &mut []);
+/// second.evaluate(&[0.2, 0.5, 0.5], &mut one, &mut []);
+/// assert_eq!(one[0].to_bits(), all[1].to_bits());
+/// assert!(SingleObjective::new(&zdt1, 2).is_err());
+/// # Ok::<(), gyrostab_bfo::BfoError>(())
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct SingleObjective<'a, P: ?Sized> {
+    problem: &'a P,
+    objective: usize,
 }
 
-impl<P: Problem + ?Sized> Problem for SingleObjectiveOf<'_, P> {
+impl<'a, P: Problem + ?Sized> SingleObjective<'a, P> {
+    /// Objective `objective` (from 0) of `problem`.
+    ///
+    /// # Errors
+    /// [`BfoError::InvalidSetting`] naming `objective` if the problem has
+    /// no such objective.
+    pub fn new(problem: &'a P, objective: usize) -> Result<Self> {
+        if objective >= problem.objectives() {
+            return Err(BfoError::InvalidSetting {
+                name: "objective",
+                value: objective as f64,
+                expected: "an index below the problem's number of objectives",
+            });
+        }
+        Ok(Self { problem, objective })
+    }
+
+    /// Unchecked, for callers that loop over the problem's own objectives.
+    pub(crate) fn of(problem: &'a P, objective: usize) -> Self {
+        Self { problem, objective }
+    }
+}
+
+impl<P: Problem + ?Sized> Problem for SingleObjective<'_, P> {
     fn bounds(&self) -> &Bounds {
         self.problem.bounds()
     }

@@ -21,14 +21,17 @@
 //! the end stops' impacts, chatter of an over-light damper — which is what
 //! the measure is meant to catch.
 
-use rustfft::FftPlanner;
-use rustfft::num_complex::Complex;
+use std::sync::Arc;
 
-use crate::error::{Result, positive};
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftPlanner};
+
+use crate::error::{DesignError, Result, positive};
 
 /// The envelope area A (signal unit × s) of the part of `samples` above
 /// `cutoff` (rad/s), the samples `interval` seconds apart: see the module
-/// docs. Zero for fewer than two samples.
+/// docs. Zero for fewer than two samples. Plans its transforms afresh:
+/// for many records of one length, [`EnvelopeAnalyser`] plans them once.
 ///
 /// ```
 /// use gyrostab_design::high_frequency_envelope_area;
@@ -51,40 +54,116 @@ use crate::error::{Result, positive};
 /// [`crate::DesignError::InvalidSetting`] for an interval or cut-off that is
 /// not finite and positive.
 pub fn high_frequency_envelope_area(samples: &[f64], interval: f64, cutoff: f64) -> Result<f64> {
-    let interval = positive("interval", interval)?;
-    let cutoff = positive("cutoff", cutoff)?;
-    let n = samples.len();
-    if n < 2 {
-        return Ok(0.0);
+    EnvelopeAnalyser::new(samples.len(), interval, cutoff)?.area(samples)
+}
+
+/// [`high_frequency_envelope_area`] for records of one length, sample
+/// interval and cut-off, with the forward and inverse transforms planned
+/// once. For a record of 15,001 samples (150 s at 0.01 s, a length with a
+/// large prime factor) planning is about 0.6 ms of the 1.6 ms a call to
+/// [`high_frequency_envelope_area`] takes.
+///
+/// ```
+/// use gyrostab_design::{EnvelopeAnalyser, high_frequency_envelope_area};
+/// let signal: Vec<f64> = (0..1000).map(|k| (0.3 * k as f64).sin()).collect();
+/// let analyser = EnvelopeAnalyser::new(signal.len(), 0.01, 20.0)?;
+/// let once = high_frequency_envelope_area(&signal, 0.01, 20.0)?;
+/// assert_eq!(analyser.area(&signal)?.to_bits(), once.to_bits());
+/// assert!(analyser.area(&signal[1..]).is_err()); // another length
+/// # Ok::<(), gyrostab_design::DesignError>(())
+/// ```
+#[derive(Clone)]
+pub struct EnvelopeAnalyser {
+    length: usize,
+    interval: f64,
+    cutoff: f64,
+    forward: Arc<dyn Fft<f64>>,
+    inverse: Arc<dyn Fft<f64>>,
+}
+
+impl std::fmt::Debug for EnvelopeAnalyser {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EnvelopeAnalyser")
+            .field("length", &self.length)
+            .field("interval", &self.interval)
+            .field("cutoff", &self.cutoff)
+            .finish_non_exhaustive()
     }
-    let mut spectrum: Vec<Complex<f64>> = samples.iter().map(|&x| Complex::new(x, 0.0)).collect();
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(n).process(&mut spectrum);
-    // Bin k holds the frequency 2πk/(nΔt) for k ≤ n/2 and the negative
-    // frequency 2π(k − n)/(nΔt) above. The analytic signal of the band
-    // above the cut-off keeps each positive-frequency bin there, doubled,
-    // and drops the rest. The Nyquist bin (even n) is its own mirror image:
-    // kept once, undoubled. The DC bin is never above the cut-off.
-    let bin_frequency = std::f64::consts::TAU / (n as f64 * interval);
-    for (k, value) in spectrum.iter_mut().enumerate() {
-        let positive_half = k > 0 && 2 * k < n;
-        let nyquist = 2 * k == n;
-        let frequency = k as f64 * bin_frequency;
-        *value = if frequency > cutoff && positive_half {
-            *value * 2.0
-        } else if frequency > cutoff && nyquist {
-            *value
-        } else {
-            Complex::new(0.0, 0.0)
-        };
+}
+
+impl EnvelopeAnalyser {
+    /// Plans the transforms of records of `length` samples, `interval`
+    /// seconds apart, for the band above `cutoff` (rad/s).
+    ///
+    /// # Errors
+    /// [`crate::DesignError::InvalidSetting`] for an interval or cut-off
+    /// that is not finite and positive.
+    pub fn new(length: usize, interval: f64, cutoff: f64) -> Result<Self> {
+        let interval = positive("interval", interval)?;
+        let cutoff = positive("cutoff", cutoff)?;
+        let mut planner = FftPlanner::new();
+        let planned = length.max(1);
+        Ok(Self {
+            length,
+            interval,
+            cutoff,
+            forward: planner.plan_fft_forward(planned),
+            inverse: planner.plan_fft_inverse(planned),
+        })
     }
-    planner.plan_fft_inverse(n).process(&mut spectrum);
-    // rustfft does not normalise: the inverse carries a factor n.
-    let scale = 1.0 / n as f64;
-    let envelope: Vec<f64> = spectrum.iter().map(|z| z.norm() * scale).collect();
-    // Trapezoidal rule over the record.
-    let inner: f64 = envelope[1..n - 1].iter().sum();
-    Ok(interval * (inner + 0.5 * (envelope[0] + envelope[n - 1])))
+
+    /// The record length it was planned for.
+    pub fn length(&self) -> usize {
+        self.length
+    }
+
+    /// The envelope area of `samples` (see the module docs).
+    ///
+    /// # Errors
+    /// [`crate::DesignError::InvalidSetting`] naming `samples` for a record
+    /// of another length than planned.
+    pub fn area(&self, samples: &[f64]) -> Result<f64> {
+        let n = samples.len();
+        if n != self.length {
+            return Err(DesignError::InvalidSetting {
+                field: "samples",
+                value: n as f64,
+                expected: "as many as the analyser was planned for",
+            });
+        }
+        if n < 2 {
+            return Ok(0.0);
+        }
+        let interval = self.interval;
+        let mut spectrum: Vec<Complex<f64>> =
+            samples.iter().map(|&x| Complex::new(x, 0.0)).collect();
+        self.forward.process(&mut spectrum);
+        // Bin k holds the frequency 2πk/(nΔt) for k ≤ n/2 and the negative
+        // frequency 2π(k − n)/(nΔt) above. The analytic signal of the band
+        // above the cut-off keeps each positive-frequency bin there, doubled,
+        // and drops the rest. The Nyquist bin (even n) is its own mirror image:
+        // kept once, undoubled. The DC bin is never above the cut-off.
+        let bin_frequency = std::f64::consts::TAU / (n as f64 * interval);
+        for (k, value) in spectrum.iter_mut().enumerate() {
+            let positive_half = k > 0 && 2 * k < n;
+            let nyquist = 2 * k == n;
+            let frequency = k as f64 * bin_frequency;
+            *value = if frequency > self.cutoff && positive_half {
+                *value * 2.0
+            } else if frequency > self.cutoff && nyquist {
+                *value
+            } else {
+                Complex::new(0.0, 0.0)
+            };
+        }
+        self.inverse.process(&mut spectrum);
+        // rustfft does not normalise: the inverse carries a factor n.
+        let scale = 1.0 / n as f64;
+        let envelope: Vec<f64> = spectrum.iter().map(|z| z.norm() * scale).collect();
+        // Trapezoidal rule over the record.
+        let inner: f64 = envelope[1..n - 1].iter().sum();
+        Ok(interval * (inner + 0.5 * (envelope[0] + envelope[n - 1])))
+    }
 }
 
 #[cfg(test)]

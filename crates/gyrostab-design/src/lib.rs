@@ -69,7 +69,7 @@ mod study;
 mod variables;
 
 pub use assessment::{Assessment, Constraint, RotorProperties, SeaPerformance};
-pub use envelope::high_frequency_envelope_area;
+pub use envelope::{EnvelopeAnalyser, high_frequency_envelope_area};
 pub use error::{DesignError, Result};
 pub use limits::{Drive, InstallationSpace, Material, PrecessionLimit};
 pub use problem::{

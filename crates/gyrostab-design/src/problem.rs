@@ -9,11 +9,11 @@ use gyrostab_sim::frequency::FrequencyResponse;
 use gyrostab_sim::{RunResult, Sea, SimError, Simulation, Unit, shared_unit};
 
 use crate::assessment::{Assessment, Constraint, RotorProperties, SeaPerformance};
-use crate::envelope::high_frequency_envelope_area;
+use crate::envelope::EnvelopeAnalyser;
 use crate::error::{DesignError, Result, non_negative, positive};
 use crate::limits::{Drive, InstallationSpace, Material, PrecessionLimit};
 use crate::seas::DesignSea;
-use crate::variables::{Design, DesignSpace};
+use crate::variables::{Design, DesignSpace, NESTING_GAP};
 
 /// How a design's roll is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -130,6 +130,8 @@ struct SeaCase {
     /// The area below which no growth counts: 1 % of the reference total
     /// roll torque's mean |τ| over the record, N m s.
     envelope_floor: f64,
+    /// The envelope area's transforms, planned once for the record length.
+    envelope: EnvelopeAnalyser,
 }
 
 /// Settings of a [`StabiliserProblem`], checked by
@@ -437,8 +439,8 @@ impl StabiliserProblemBuilder {
             let on = simulation.run()?;
             let torque: Vec<f64> = on.series.total_torque.iter().map(|t| t.roll).collect();
             let interval = simulation.output_interval();
-            let reference_envelope =
-                high_frequency_envelope_area(&torque, interval, envelope_cutoff)?;
+            let envelope = EnvelopeAnalyser::new(torque.len(), interval, envelope_cutoff)?;
+            let reference_envelope = envelope.area(&torque)?;
             let mean_torque =
                 torque.iter().map(|t| t.abs()).sum::<f64>() / torque.len().max(1) as f64;
             problem.seas.push(SeaCase {
@@ -451,6 +453,7 @@ impl StabiliserProblemBuilder {
                 off_std_frequency,
                 reference_envelope,
                 envelope_floor: 0.01 * mean_torque * duration,
+                envelope,
             });
         }
         problem.constraint_names = problem.active_constraints();
@@ -638,7 +641,7 @@ impl StabiliserProblem {
             speed_measure / self.reference_speed_measure,
         ];
         let constraints =
-            self.constraints(design, &properties, total_mass, reduction, &seas, fidelity);
+            self.constraint_values(design, &properties, total_mass, reduction, &seas, fidelity);
         Ok(Assessment {
             design: *design,
             fidelity,
@@ -744,11 +747,17 @@ impl StabiliserProblem {
         let run = self.simulation_for(case, units)?.run()?;
         let metrics = &run.metrics;
         let torque: Vec<f64> = run.series.total_torque.iter().map(|t| t.roll).collect();
-        let envelope = high_frequency_envelope_area(
-            &torque,
-            case.simulation.output_interval(),
-            self.envelope_cutoff,
-        )?;
+        // A run cut short by a capsize has a shorter record than planned.
+        let envelope = if torque.len() == case.envelope.length() {
+            case.envelope.area(&torque)?
+        } else {
+            EnvelopeAnalyser::new(
+                torque.len(),
+                case.simulation.output_interval(),
+                self.envelope_cutoff,
+            )?
+            .area(&torque)?
+        };
         let time_on_stops = metrics
             .precession
             .iter()
@@ -815,46 +824,56 @@ impl StabiliserProblem {
         })
     }
 
-    /// The names of the constraints this problem applies, in order.
-    fn active_constraints(&self) -> Vec<&'static str> {
-        let mut names = vec![
-            "rim_inner_below_outer_diameter",
-            "shaft_below_rim_inner_diameter",
-            "plates_within_rim_length",
-            "rim_within_shaft_length",
-            "rim_hoop_stress",
+    /// The constraints applied at `fidelity`, in order: the one list both
+    /// the names and the values follow.
+    fn constraint_kinds(&self, fidelity: Fidelity) -> Vec<ConstraintKind> {
+        use ConstraintKind::*;
+        let mut kinds = vec![
+            RimInnerBelowOuterDiameter,
+            ShaftBelowRimInnerDiameter,
+            PlatesWithinRimLength,
+            RimWithinShaftLength,
+            RimHoopStress,
         ];
         if self.installation.is_some() {
-            names.extend(["diameter_fits_space", "length_fits_space"]);
+            kinds.extend([DiameterFitsSpace, LengthFitsSpace]);
         }
         if self.drive.is_some() {
-            names.push("speed_within_drive");
+            kinds.push(SpeedWithinDrive);
         }
         if self.mass_range[0].is_some() {
-            names.push("min_mass");
+            kinds.push(MinMass);
         }
         if self.mass_range[1].is_some() {
-            names.push("max_mass");
+            kinds.push(MaxMass);
         }
         if self.reduction_range[0].is_some() {
-            names.push("min_reduction");
+            kinds.push(MinReduction);
         }
         if self.reduction_range[1].is_some() {
-            names.push("max_reduction");
+            kinds.push(MaxReduction);
         }
-        names.push("precession_within_limit");
-        if self.fidelity == Fidelity::TimeDomain {
-            names.push("no_capsize");
+        kinds.push(PrecessionWithinLimit);
+        if fidelity == Fidelity::TimeDomain {
+            kinds.push(NoCapsize);
             if self.envelope_growth.is_some() {
-                names.push("envelope_growth");
+                kinds.push(EnvelopeGrowth);
             }
         }
-        names
+        kinds
     }
 
-    /// The constraint values g ≤ 0 of `active_constraints`, on the design
-    /// as given (`design`, not its repaired form).
-    fn constraints(
+    /// The names of the constraints at the problem's own fidelity.
+    fn active_constraints(&self) -> Vec<&'static str> {
+        self.constraint_kinds(self.fidelity)
+            .into_iter()
+            .map(ConstraintKind::name)
+            .collect()
+    }
+
+    /// The constraint values g ≤ 0 at `fidelity`, on the design as given
+    /// (`design`, not its repaired form).
+    fn constraint_values(
         &self,
         design: &Design,
         properties: &RotorProperties,
@@ -863,70 +882,121 @@ impl StabiliserProblem {
         seas: &[SeaPerformance],
         fidelity: Fidelity,
     ) -> Vec<Constraint> {
-        /// Relative gap kept between nested diameters (as in `repaired`).
-        const GAP: f64 = 1e-3;
         let d = &design.dimensions;
-        let mut values = Vec::with_capacity(self.constraint_names.len());
-        let mut push = |name: &'static str, value: f64| values.push(Constraint { name, value });
-        push("rim_inner_below_outer_diameter", d.d2 / d.d1 - (1.0 - GAP));
-        push("shaft_below_rim_inner_diameter", d.d3 / d.d2 - (1.0 - GAP));
-        push("plates_within_rim_length", 2.0 * d.h3 / d.h1 - 1.0);
-        push("rim_within_shaft_length", d.h1 / d.h2 - 1.0);
-        push("rim_hoop_stress", properties.stress_utilisation - 1.0);
-        if let Some(space) = self.installation {
-            push("diameter_fits_space", d.d1 / space.smallest_side() - 1.0);
-            push("length_fits_space", d.h2 / space.smallest_side() - 1.0);
-        }
-        if let Some(drive) = self.drive {
-            push(
-                "speed_within_drive",
-                design.spin_rate / drive.max_spin_rate() - 1.0,
-            );
-        }
-        if let Some(min) = self.mass_range[0] {
-            push("min_mass", 1.0 - total_mass / min);
-        }
-        if let Some(max) = self.mass_range[1] {
-            push("max_mass", total_mass / max - 1.0);
-        }
-        if let Some(min) = self.reduction_range[0] {
-            push("min_reduction", min - reduction);
-        }
-        if let Some(max) = self.reduction_range[1] {
-            push("max_reduction", reduction - max);
-        }
-        let limit = self.precession_limit.max_time_on_stops();
-        let precession = seas
-            .iter()
-            .map(|sea| {
-                if limit > 0.0 {
-                    sea.time_on_stops - limit
-                } else {
-                    sea.max_precession / self.max_precession - 1.0
+        let worst = |g: &dyn Fn(usize, &SeaPerformance) -> f64| {
+            seas.iter()
+                .enumerate()
+                .map(|(k, sea)| g(k, sea))
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        let bound =
+            |value: Option<f64>| value.expect("a bound's constraint is listed only when set");
+        self.constraint_kinds(fidelity)
+            .into_iter()
+            .map(|kind| {
+                use ConstraintKind::*;
+                let value = match kind {
+                    RimInnerBelowOuterDiameter => d.d2 / d.d1 - (1.0 - NESTING_GAP),
+                    ShaftBelowRimInnerDiameter => d.d3 / d.d2 - (1.0 - NESTING_GAP),
+                    PlatesWithinRimLength => 2.0 * d.h3 / d.h1 - 1.0,
+                    RimWithinShaftLength => d.h1 / d.h2 - 1.0,
+                    RimHoopStress => properties.stress_utilisation - 1.0,
+                    DiameterFitsSpace | LengthFitsSpace => {
+                        let side = self
+                            .installation
+                            .expect("listed only with an installation space")
+                            .smallest_side();
+                        let length = if kind == DiameterFitsSpace {
+                            d.d1
+                        } else {
+                            d.h2
+                        };
+                        length / side - 1.0
+                    }
+                    SpeedWithinDrive => {
+                        let drive = self.drive.expect("listed only with a drive");
+                        design.spin_rate / drive.max_spin_rate() - 1.0
+                    }
+                    MinMass => 1.0 - total_mass / bound(self.mass_range[0]),
+                    MaxMass => total_mass / bound(self.mass_range[1]) - 1.0,
+                    MinReduction => bound(self.reduction_range[0]) - reduction,
+                    MaxReduction => reduction - bound(self.reduction_range[1]),
+                    PrecessionWithinLimit => {
+                        let limit = self.precession_limit.max_time_on_stops();
+                        worst(&|_, sea| {
+                            if limit > 0.0 {
+                                sea.time_on_stops - limit
+                            } else {
+                                sea.max_precession / self.max_precession - 1.0
+                            }
+                        })
+                    }
+                    NoCapsize => {
+                        if seas.iter().any(|sea| sea.capsized) {
+                            1.0
+                        } else {
+                            -1.0
+                        }
+                    }
+                    EnvelopeGrowth => {
+                        let growth = bound(self.envelope_growth);
+                        worst(&|k, sea| {
+                            let case = &self.seas[k];
+                            let allowed =
+                                (1.0 + growth) * case.reference_envelope + case.envelope_floor;
+                            sea.envelope_area.unwrap_or(0.0) / allowed - 1.0
+                        })
+                    }
+                };
+                Constraint {
+                    name: kind.name(),
+                    value,
                 }
             })
-            .fold(f64::NEG_INFINITY, f64::max);
-        push("precession_within_limit", precession);
-        if fidelity == Fidelity::TimeDomain {
-            let capsized = seas.iter().any(|sea| sea.capsized);
-            push("no_capsize", if capsized { 1.0 } else { -1.0 });
-            if let Some(growth) = self.envelope_growth {
-                let worst = self
-                    .seas
-                    .iter()
-                    .zip(seas)
-                    .map(|(case, sea)| {
-                        let allowed =
-                            (1.0 + growth) * case.reference_envelope + case.envelope_floor;
-                        sea.envelope_area.unwrap_or(0.0) / allowed - 1.0
-                    })
-                    .fold(f64::NEG_INFINITY, f64::max);
-                push("envelope_growth", worst);
-            }
+            .collect()
+    }
+}
+
+/// One constraint a [`StabiliserProblem`] may apply (see `docs/design.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ConstraintKind {
+    RimInnerBelowOuterDiameter,
+    ShaftBelowRimInnerDiameter,
+    PlatesWithinRimLength,
+    RimWithinShaftLength,
+    RimHoopStress,
+    DiameterFitsSpace,
+    LengthFitsSpace,
+    SpeedWithinDrive,
+    MinMass,
+    MaxMass,
+    MinReduction,
+    MaxReduction,
+    PrecessionWithinLimit,
+    NoCapsize,
+    EnvelopeGrowth,
+}
+
+impl ConstraintKind {
+    /// The name reports and [`StabiliserProblem::constraint_names`] use.
+    fn name(self) -> &'static str {
+        match self {
+            Self::RimInnerBelowOuterDiameter => "rim_inner_below_outer_diameter",
+            Self::ShaftBelowRimInnerDiameter => "shaft_below_rim_inner_diameter",
+            Self::PlatesWithinRimLength => "plates_within_rim_length",
+            Self::RimWithinShaftLength => "rim_within_shaft_length",
+            Self::RimHoopStress => "rim_hoop_stress",
+            Self::DiameterFitsSpace => "diameter_fits_space",
+            Self::LengthFitsSpace => "length_fits_space",
+            Self::SpeedWithinDrive => "speed_within_drive",
+            Self::MinMass => "min_mass",
+            Self::MaxMass => "max_mass",
+            Self::MinReduction => "min_reduction",
+            Self::MaxReduction => "max_reduction",
+            Self::PrecessionWithinLimit => "precession_within_limit",
+            Self::NoCapsize => "no_capsize",
+            Self::EnvelopeGrowth => "envelope_growth",
         }
-        // The list matches `active_constraints` for the problem's own
-        // fidelity; at another fidelity the time-domain-only entries differ.
-        values
     }
 }
 

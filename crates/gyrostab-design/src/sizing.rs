@@ -2,7 +2,7 @@
 //! out a target share of the roll with its precession within limits, set
 //! beside the rule of thumb of commercial units.
 
-use gyrostab_bfo::{Bounds, Problem};
+use gyrostab_bfo::SingleObjective;
 
 use crate::assessment::Assessment;
 use crate::error::{DesignError, Result};
@@ -75,23 +75,8 @@ impl Default for SizingSettings {
     }
 }
 
-/// The total rotor mass of `problem`'s designs as the only objective,
-/// under its constraints.
-struct LightestRotor<'a>(&'a StabiliserProblem);
-
-impl Problem for LightestRotor<'_> {
-    fn bounds(&self) -> &Bounds {
-        self.0.bounds()
-    }
-    fn constraints(&self) -> usize {
-        self.0.constraints()
-    }
-    fn evaluate(&self, x: &[f64], objectives: &mut [f64], constraints: &mut [f64]) {
-        let mut all = [0.0; 3];
-        self.0.evaluate(x, &mut all, constraints);
-        objectives[0] = all[1];
-    }
-}
+/// Index of the rotor mass among [`StabiliserProblem`]'s objectives.
+const MASS_OBJECTIVE: usize = 1;
 
 /// The lightest design of `problem`'s space whose weighted roll reduction
 /// (by standard deviation) reaches `target`, every other constraint of the
@@ -130,7 +115,10 @@ pub fn size(problem: &StabiliserProblem, target: f64, settings: SizingSettings) 
         });
     }
     let solver = single_objective_solver(settings.population, settings.evaluations)?;
-    let time_domain = problem.with_fidelity(Fidelity::TimeDomain);
+    // The time-domain check, against the target itself.
+    let time_domain = problem
+        .with_fidelity(Fidelity::TimeDomain)
+        .with_reduction_range(Some(target), None)?;
     // Screening predicts the reduction, the time domain measures it: when
     // the measured one falls short, the screened target is raised by the
     // shortfall and the search runs again (at most MAX_ROUNDS times).
@@ -140,7 +128,7 @@ pub fn size(problem: &StabiliserProblem, target: f64, settings: SizingSettings) 
     let (assessed, verified) = loop {
         rounds += 1;
         let constrained = problem.with_reduction_range(Some(screened_target), None)?;
-        let objective = LightestRotor(&constrained);
+        let objective = SingleObjective::new(&constrained, MASS_OBJECTIVE)?;
         #[cfg(feature = "rayon")]
         let result = solver.run_parallel(&objective, settings.seed)?;
         #[cfg(not(feature = "rayon"))]
@@ -156,9 +144,7 @@ pub fn size(problem: &StabiliserProblem, target: f64, settings: SizingSettings) 
         if problem.fidelity() == Fidelity::TimeDomain {
             break (assessed.clone(), assessed);
         }
-        let verified = time_domain
-            .with_reduction_range(Some(target), None)?
-            .assess(&design)?;
+        let verified = time_domain.assess(&design)?;
         let shortfall = target - verified.reduction;
         if shortfall <= 0.0 || rounds == MAX_ROUNDS || screened_target + shortfall >= 1.0 {
             break (assessed, verified);

@@ -326,15 +326,7 @@ impl DesignStudy {
         spent += outcome.evaluations;
         invalid += outcome.invalid_evaluations;
         let ideal = [outcome.ideal[0], outcome.ideal[1], outcome.ideal[2]];
-        let distance = |objectives: &[f64]| -> f64 {
-            objectives
-                .iter()
-                .zip(&ideal)
-                .zip(self.weights.as_slice())
-                .map(|((f, f_star), alpha)| alpha * (f - f_star) * (f - f_star))
-                .sum::<f64>()
-                .sqrt()
-        };
+        let distance = |objectives: &[f64]| self.weights.distance(objectives, &ideal);
 
         // Restarts of the compromise from other seeds, the best kept.
         let mut best_compromise = (
@@ -465,13 +457,12 @@ impl DesignStudy {
         };
 
         // The reported designs, checked in the time domain.
+        let time_domain = (problem.fidelity() != Fidelity::TimeDomain)
+            .then(|| problem.with_fidelity(Fidelity::TimeDomain));
         let verify = |assessment: &Assessment| -> Result<Assessment> {
-            if problem.fidelity() == Fidelity::TimeDomain {
-                Ok(assessment.clone())
-            } else {
-                problem
-                    .with_fidelity(Fidelity::TimeDomain)
-                    .assess(&assessment.design)
+            match &time_domain {
+                None => Ok(assessment.clone()),
+                Some(time_domain) => time_domain.assess(&assessment.design),
             }
         };
         let initial = problem.assess(problem.reference())?;

@@ -73,6 +73,11 @@ impl Variable {
     }
 }
 
+/// The smallest gap kept between nested diameters (D3 < D2 < D1), as a
+/// fraction of the outer one: the repair leaves it, the ordering
+/// constraints ask for it.
+pub(crate) const NESTING_GAP: f64 = 1e-3;
+
 /// One stabiliser design: the geometry of each rotor, its spin rate and
 /// each unit's precession damping. Everything else (mass, inertias, h0, J)
 /// follows from these through [`crate::StabiliserProblem`].
@@ -127,11 +132,9 @@ impl Design {
     /// around them, the plates thinned to fit the rim, the shaft lengthened
     /// to the rim. A real rotor is returned unchanged.
     pub fn repaired(&self) -> Design {
-        /// The smallest gap kept between nested diameters, as a fraction.
-        const GAP: f64 = 1e-3;
         let mut d = self.dimensions;
-        d.d2 = d.d2.min(d.d1 * (1.0 - GAP));
-        d.d3 = d.d3.min(d.d2 * (1.0 - GAP));
+        d.d2 = d.d2.min(d.d1 * (1.0 - NESTING_GAP));
+        d.d3 = d.d3.min(d.d2 * (1.0 - NESTING_GAP));
         d.h3 = d.h3.min(0.5 * d.h1);
         d.h2 = d.h2.max(d.h1);
         Design {
