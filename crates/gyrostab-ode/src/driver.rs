@@ -84,6 +84,7 @@ impl<'a, const N: usize, O: Observer<N> + ?Sized> Driver<'a, N, O> {
         Ok(terminal)
     }
 
+    #[inline]
     fn locate_events(
         &mut self,
         step: &AcceptedStep<N>,
@@ -133,6 +134,7 @@ impl<'a, const N: usize, O: Observer<N> + ?Sized> Driver<'a, N, O> {
         Ok(None)
     }
 
+    #[inline]
     fn report(
         &mut self,
         step: &AcceptedStep<N>,

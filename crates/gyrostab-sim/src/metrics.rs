@@ -37,34 +37,62 @@ impl SignalStatistics {
     /// assert!((statistics.significant_amplitude - 2.0).abs() < 1e-4);
     /// ```
     pub fn of(samples: &[f64]) -> Option<Self> {
-        if samples.len() < 2 {
-            return None;
-        }
-        // One pass for everything that does not need the mean: independent
-        // running sums side by side cost one pass's latency, not four. Each
-        // sum still adds its terms in sample order.
-        let (mut finite, mut sum, mut sum_of_squares, mut max_abs) = (true, 0.0, 0.0, 0.0_f64);
-        for &v in samples {
-            finite &= v.is_finite();
-            sum += v;
-            sum_of_squares += v * v;
-            max_abs = max_abs.max(v.abs());
-        }
-        if !finite {
+        if samples.len() < 2 || samples.iter().any(|v| !v.is_finite()) {
             return None;
         }
         let count = samples.len() as f64;
-        let mean = sum / count;
-        let variance = samples.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (count - 1.0);
-        let rms = (sum_of_squares / count).sqrt();
+        let mean = lane_sum(samples, |v| v) / count;
+        let variance = lane_sum(samples, |v| (v - mean) * (v - mean)) / (count - 1.0);
+        let rms = (lane_sum(samples, |v| v * v) / count).sqrt();
         Some(Self {
             mean,
             standard_deviation: variance.sqrt(),
             rms,
-            max_abs,
+            max_abs: max_abs(samples),
             significant_amplitude: significant_amplitude(samples),
         })
     }
+}
+
+/// Number of running sums [`lane_sum`] keeps side by side.
+const LANES: usize = 4;
+
+/// The sum of `term(x)` over `samples` in four interleaved running sums
+/// (sample `k` into sum `k mod 4`), combined as `(s0 + s1) + (s2 + s3)`.
+/// One running sum costs an addition's latency per sample; four
+/// independent ones cost a quarter of it, and their rounding error is no
+/// larger (each adds a quarter of the terms). The order is fixed, so the
+/// result is the same on every run.
+#[inline]
+pub(crate) fn lane_sum(samples: &[f64], term: impl Fn(f64) -> f64) -> f64 {
+    let mut lanes = [0.0; LANES];
+    let mut chunks = samples.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        for (lane, &value) in lanes.iter_mut().zip(chunk) {
+            *lane += term(value);
+        }
+    }
+    for (lane, &value) in lanes.iter_mut().zip(chunks.remainder()) {
+        *lane += term(value);
+    }
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
+}
+
+/// The largest |x| of `samples` (0 for none). A maximum is exact in any
+/// order, so it is taken in four interleaved lanes, off the latency of one
+/// running maximum.
+pub(crate) fn max_abs(samples: &[f64]) -> f64 {
+    let mut lanes = [0.0_f64; LANES];
+    let mut chunks = samples.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        for (lane, value) in lanes.iter_mut().zip(chunk) {
+            *lane = lane.max(value.abs());
+        }
+    }
+    for value in chunks.remainder() {
+        lanes[0] = lanes[0].max(value.abs());
+    }
+    lanes[0].max(lanes[1]).max(lanes[2].max(lanes[3]))
 }
 
 /// The amplitudes of the half cycles of `samples`: the largest |x| between
@@ -72,26 +100,24 @@ impl SignalStatistics {
 /// too, since short records have few cycles). Zero samples do not start a
 /// new half cycle.
 pub fn half_cycle_amplitudes(samples: &[f64]) -> Vec<f64> {
+    // Two passes: the sign changes (a sign flips every few dozen samples
+    // of a roll record, so the branch is well predicted), then each half
+    // cycle's largest |x| in lanes ([`max_abs`]; zeros inside it do not
+    // change a maximum of absolute values).
     let mut amplitudes = Vec::new();
-    // The sign of the current half cycle: None before the first non-zero
-    // sample.
-    let mut positive: Option<bool> = None;
-    let mut current = 0.0_f64;
-    for &value in samples {
-        if value == 0.0 {
-            continue;
+    let Some(first) = samples.iter().position(|&v| v != 0.0) else {
+        return amplitudes;
+    };
+    let mut positive = samples[first] > 0.0;
+    let mut start = first;
+    for (index, &value) in samples.iter().enumerate().skip(first + 1) {
+        if value != 0.0 && (value > 0.0) != positive {
+            amplitudes.push(max_abs(&samples[start..index]));
+            positive = !positive;
+            start = index;
         }
-        let value_positive = value > 0.0;
-        if positive.is_some_and(|p| p != value_positive) {
-            amplitudes.push(current);
-            current = 0.0;
-        }
-        positive = Some(value_positive);
-        current = current.max(value.abs());
     }
-    if positive.is_some() {
-        amplitudes.push(current);
-    }
+    amplitudes.push(max_abs(&samples[start..]));
     amplitudes
 }
 
@@ -232,6 +258,31 @@ mod tests {
         assert!(same(statistics.max_abs, 3.0));
         assert!(SignalStatistics::of(&[1.0]).is_none());
         assert!(SignalStatistics::of(&[1.0, f64::NAN]).is_none());
+    }
+
+    #[test]
+    fn lane_sums_and_maxima_agree_with_plain_ones() {
+        // Exact binary fractions: every order of summation gives the same.
+        assert_eq!(lane_sum(&[], |v| v).to_bits(), 0.0_f64.to_bits());
+        for length in 1..23 {
+            let values: Vec<f64> = (0..length).map(|k| (k as f64 - 7.0) * 0.25).collect();
+            let plain: f64 = values.iter().sum();
+            assert_eq!(lane_sum(&values, |v| v).to_bits(), plain.to_bits(), "length {length}");
+            let largest = values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            assert_eq!(max_abs(&values).to_bits(), largest.to_bits(), "length {length}");
+        }
+        // A half cycle's amplitude whatever lane its peak falls in.
+        for peak in 0..9 {
+            let mut record = vec![0.5; 9];
+            record[peak] = 2.0;
+            record.extend([-1.0, -3.0]);
+            assert_eq!(
+                half_cycle_amplitudes(&record),
+                vec![2.0, 3.0],
+                "peak {peak}"
+            );
+        }
+        assert!(half_cycle_amplitudes(&[0.0, 0.0]).is_empty());
     }
 
     #[test]

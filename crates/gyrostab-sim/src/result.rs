@@ -1,7 +1,7 @@
 //! What a simulation returns: the time series on the output grid and the
 //! metrics computed from them.
 
-use crate::metrics::SignalStatistics;
+use crate::metrics::{SignalStatistics, lane_sum, max_abs};
 
 /// Torque about the three ship axes (x forward, y to port, z up), N m.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -139,26 +139,22 @@ impl RunResult {
                 significant_amplitude: 0.0,
             })
         };
-        let max_abs =
-            |values: &mut dyn Iterator<Item = f64>| values.fold(0.0_f64, |m, v| m.max(v.abs()));
         let precession: Vec<PrecessionUse> = series
             .units
             .iter()
             .zip(stops)
             .map(|(unit, stop)| {
-                // One pass over the unit's series: largest |β|, samples on
-                // the stops, summed damper power (in sample order).
                 let limit = stop.unwrap_or(f64::INFINITY);
-                let (mut max_precession, mut samples_on_stops) = (0.0_f64, 0_usize);
-                for beta in &unit.precession {
-                    max_precession = max_precession.max(beta.abs());
-                    samples_on_stops += usize::from(beta.abs() >= limit);
-                }
+                let samples_on_stops = unit
+                    .precession
+                    .iter()
+                    .filter(|beta| beta.abs() >= limit)
+                    .count();
                 let count = unit.damper_power.len().max(1) as f64;
                 PrecessionUse {
-                    max_precession,
+                    max_precession: max_abs(&unit.precession),
                     time_on_stops: samples_on_stops as f64 * interval,
-                    mean_damper_power: unit.damper_power.iter().sum::<f64>() / count,
+                    mean_damper_power: lane_sum(&unit.damper_power, |power| power) / count,
                 }
             })
             .collect();
@@ -168,6 +164,11 @@ impl RunResult {
             max_pitch = max_pitch.max(torque.pitch.abs());
             max_yaw = max_yaw.max(torque.yaw.abs());
         }
+        let max_unit_yaw_torque = series.units.iter().fold(0.0_f64, |largest, unit| {
+            unit.torque
+                .iter()
+                .fold(largest, |largest, torque| largest.max(torque.yaw.abs()))
+        });
         let metrics = RunMetrics {
             roll: statistics(&series.roll),
             wave_slope: statistics(&series.wave_slope),
@@ -176,12 +177,7 @@ impl RunResult {
             max_total_roll_torque: max_roll,
             max_total_pitch_torque: max_pitch,
             max_total_yaw_torque: max_yaw,
-            max_unit_yaw_torque: max_abs(
-                &mut series
-                    .units
-                    .iter()
-                    .flat_map(|u| u.torque.iter().map(|t| t.yaw)),
-            ),
+            max_unit_yaw_torque,
             capsize,
         };
         Self { series, metrics }
