@@ -249,6 +249,9 @@ pub struct GyroUnit<C = Passive> {
     spin_sense: SpinSense,
     angular_momentum: f64,
     gimbal_inertia: f64,
+    /// 1/J, so that the precession equation multiplies: a division is on
+    /// the integrator's dependent chain at every stage.
+    inverse_gimbal_inertia: f64,
     damping: f64,
     quadratic_damping: f64,
     spring: f64,
@@ -454,6 +457,7 @@ impl<C> GyroUnitBuilder<C> {
             spin_sense: self.spin_sense,
             angular_momentum: self.spin_sense.sign() * magnitude,
             gimbal_inertia,
+            inverse_gimbal_inertia: 1.0 / gimbal_inertia,
             damping: non_negative("damping", self.damping)?,
             quadratic_damping: non_negative("quadratic_damping", self.quadratic_damping)?,
             spring: non_negative("spring", self.spring)?,
@@ -540,6 +544,7 @@ impl<C> GyroUnit<C> {
             spin_sense: self.spin_sense,
             angular_momentum: self.angular_momentum,
             gimbal_inertia: self.gimbal_inertia,
+            inverse_gimbal_inertia: self.inverse_gimbal_inertia,
             damping: self.damping,
             quadratic_damping: self.quadratic_damping,
             spring: self.spring,
@@ -667,7 +672,7 @@ impl<C: PrecessionController> GyroUnit<C> {
         };
         let acceleration = (gyroscopic - pendulum
             + self.precession_torque(roll_rate, beta, beta_rate, t))
-            / self.gimbal_inertia;
+            * self.inverse_gimbal_inertia;
         (acceleration, -self.angular_momentum * beta_rate * cos_beta)
     }
 

@@ -31,6 +31,9 @@ use crate::restoring::Restoring;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RollModel {
     total_inertia: f64,
+    /// 1/(I44 + A44), so that the roll equation multiplies: a division is
+    /// on the integrator's dependent chain at every stage.
+    inverse_total_inertia: f64,
     weight: f64,
     gm: f64,
     restoring: Restoring,
@@ -50,6 +53,7 @@ impl RollModel {
     ) -> Self {
         Self {
             total_inertia,
+            inverse_total_inertia: 1.0 / total_inertia,
             weight,
             gm,
             restoring,
@@ -94,7 +98,7 @@ impl RollModel {
     #[inline]
     pub fn roll_acceleration(&self, roll: f64, roll_rate: f64, external_moment: f64) -> f64 {
         (external_moment - self.damping.moment(roll_rate) - self.restoring_moment(roll))
-            / self.total_inertia
+            * self.inverse_total_inertia
     }
 
     /// Restoring moment Δ·GZ(φ), N m.

@@ -267,9 +267,17 @@ mod tests {
         for length in 1..23 {
             let values: Vec<f64> = (0..length).map(|k| (k as f64 - 7.0) * 0.25).collect();
             let plain: f64 = values.iter().sum();
-            assert_eq!(lane_sum(&values, |v| v).to_bits(), plain.to_bits(), "length {length}");
+            assert_eq!(
+                lane_sum(&values, |v| v).to_bits(),
+                plain.to_bits(),
+                "length {length}"
+            );
             let largest = values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-            assert_eq!(max_abs(&values).to_bits(), largest.to_bits(), "length {length}");
+            assert_eq!(
+                max_abs(&values).to_bits(),
+                largest.to_bits(),
+                "length {length}"
+            );
         }
         // A half cycle's amplitude whatever lane its peak falls in.
         for peak in 0..9 {
