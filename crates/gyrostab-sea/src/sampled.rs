@@ -273,17 +273,26 @@ fn fft_table(wave: &IrregularWave, dt: f64, count: usize) -> Option<(Vec<f64>, V
             spectrum[size - n] += rotation.conj() * (0.5 * (c.amplitude - c.slope_amplitude));
         }
         plan.process_with_scratch(spectrum, scratch);
-        // The record is periodic in M samples; a table longer than one
-        // period wraps around.
-        let (elevation, slope) = spectrum
-            .iter()
-            .cycle()
-            .take(count)
-            .map(|z| (z.re, z.im))
-            .unzip();
+        let (elevation, slope) = periodic_parts(spectrum, count);
         buffers.release();
         Some((elevation, slope, size))
     })
+}
+
+/// The first `count` samples of the periodic record whose one period is
+/// `period`: the real parts (elevation) and the imaginary parts (slope). A
+/// table longer than one period wraps around. Plain loops over slices, not
+/// an `unzip` of a cycling iterator: that copy took a third as long as the
+/// transform.
+fn periodic_parts(period: &[Complex<f64>], count: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut real = Vec::with_capacity(count);
+    let mut imaginary = Vec::with_capacity(count);
+    while real.len() < count && !period.is_empty() {
+        let part = &period[..(count - real.len()).min(period.len())];
+        real.extend(part.iter().map(|z| z.re));
+        imaginary.extend(part.iter().map(|z| z.im));
+    }
+    (real, imaginary)
 }
 
 /// Largest transform whose buffers a thread keeps between tables (2²⁰
@@ -328,6 +337,19 @@ mod tests {
     use super::*;
     use crate::jonswap::Jonswap;
     use crate::synthesis::{Amplitudes, FrequencyGrid};
+
+    #[test]
+    fn periodic_parts_wrap_around() {
+        let period: Vec<Complex<f64>> = (0..3)
+            .map(|k| Complex::new(k as f64, -(k as f64)))
+            .collect();
+        let (real, imaginary) = periodic_parts(&period, 7);
+        assert_eq!(real, [0.0, 1.0, 2.0, 0.0, 1.0, 2.0, 0.0]);
+        assert_eq!(imaginary, [0.0, -1.0, -2.0, 0.0, -1.0, -2.0, 0.0]);
+        let (real, _) = periodic_parts(&period, 2);
+        assert_eq!(real, [0.0, 1.0]);
+        assert!(periodic_parts(&[], 4).0.is_empty());
+    }
 
     #[test]
     fn smooth_numbers() {

@@ -6,10 +6,21 @@ use nalgebra::{Complex, DMatrix};
 
 /// |R(z)| of classic RK4, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 (Hairer &
 /// Wanner, *Solving ODEs II*, section IV.2).
+#[cfg(test)]
 fn rk4_amplification(z: Complex<f64>) -> f64 {
-    let one = Complex::new(1.0, 0.0);
-    (one + z * (one + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)))).norm()
+    rk4_amplification_squared(z).sqrt()
 }
+
+/// |R(z)|², what the scan compares (no square root, no `hypot`).
+fn rk4_amplification_squared(z: Complex<f64>) -> f64 {
+    let one = Complex::new(1.0, 0.0);
+    (one + z * (one + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)))).norm_sqr()
+}
+
+/// |R| counts as at most 1 up to this (a mode on the imaginary axis has
+/// |R| = 1 − O(z⁶), which round-off can lift just above 1), compared
+/// squared.
+const BOUNDED: f64 = (1.0 + 1e-12) * (1.0 + 1e-12);
 
 /// The largest step h with |R(h λ)| ≤ 1 for one eigenvalue λ, or `None` if
 /// any step will do (λ = 0) or none can help (Re λ > 0: the mode grows in
@@ -25,7 +36,7 @@ fn largest_stable_step_for(eigenvalue: Complex<f64>) -> Option<f64> {
     let direction = eigenvalue / magnitude;
     let mut inside = 0.5;
     let mut outside = inside;
-    while rk4_amplification(direction * outside) <= 1.0 + 1e-12 {
+    while rk4_amplification_squared(direction * outside) <= BOUNDED {
         inside = outside;
         outside += 0.01;
         if outside > 10.0 {
@@ -34,7 +45,7 @@ fn largest_stable_step_for(eigenvalue: Complex<f64>) -> Option<f64> {
     }
     for _ in 0..60 {
         let middle = 0.5 * (inside + outside);
-        if rk4_amplification(direction * middle) <= 1.0 + 1e-12 {
+        if rk4_amplification_squared(direction * middle) <= BOUNDED {
             inside = middle;
         } else {
             outside = middle;
