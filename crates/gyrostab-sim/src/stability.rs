@@ -30,11 +30,14 @@ fn largest_stable_step_for(eigenvalue: Complex<f64>) -> Option<f64> {
     if magnitude == 0.0 || eigenvalue.re > 1e-12 * magnitude {
         return None;
     }
-    // RK4's stability boundary lies between |z| = 2.51 (on the imaginary
-    // axis, 2√2) and |z| = 2.79 (on the real axis) for left-half-plane
-    // directions; scan outward from inside it, then bisect the crossing.
+    // RK4's stability boundary lies at |z| ≥ 2.616 in every left-half-plane
+    // direction (its nearest point, at 122° from the positive real axis;
+    // 2.785 on the real axis, 2√2 on the imaginary one; found by a scan of
+    // 2001 directions in steps of 0.001 in |z|), and |R| ≤ 1 everywhere
+    // inside. The scan therefore starts at 2.5, steps outward until it
+    // leaves the region, then bisects the crossing.
     let direction = eigenvalue / magnitude;
-    let mut inside = 0.5;
+    let mut inside = 2.5;
     let mut outside = inside;
     while rk4_amplification_squared(direction * outside) <= BOUNDED {
         inside = outside;
@@ -94,6 +97,23 @@ mod tests {
             "{}",
             step * 3.0
         );
+    }
+
+    #[test]
+    fn the_half_disc_of_radius_two_and_a_half_is_stable() {
+        // What the scan's start relies on, checked on a polar grid of the
+        // closed left half-plane.
+        for angle_step in 0..=180 {
+            let angle = std::f64::consts::FRAC_PI_2 * (1.0 + angle_step as f64 / 180.0);
+            for radius_step in 1..=250 {
+                let z = Complex::from_polar(radius_step as f64 * 0.01, angle);
+                assert!(
+                    rk4_amplification_squared(z) <= BOUNDED,
+                    "|R| > 1 at |z| = {}, {angle} rad",
+                    z.norm()
+                );
+            }
+        }
     }
 
     #[test]
