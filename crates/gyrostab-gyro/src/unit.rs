@@ -661,7 +661,9 @@ impl<C: PrecessionController> GyroUnit<C> {
     /// assert_eq!(beta_dd, unit.precession_acceleration(0.2, 0.4, -0.7, 1.0));
     /// assert_eq!(roll, unit.roll_torque(0.4, -0.7));
     /// ```
-    #[inline]
+    // Always inlined: a simulation calls it at every RK4 stage, and as a
+    // call it makes the loop spill its state around it.
+    #[inline(always)]
     pub fn coupling(&self, roll_rate: f64, beta: f64, beta_rate: f64, t: f64) -> (f64, f64) {
         let cos_beta = beta.cos();
         let gyroscopic = self.angular_momentum * roll_rate * cos_beta;
