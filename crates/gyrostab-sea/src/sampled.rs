@@ -157,32 +157,9 @@ impl SampledWave {
     /// than [`MAX_SAMPLES`].
     pub fn new(wave: IrregularWave, time_step: f64) -> Result<Self> {
         let dt = positive("time_step", time_step)?;
-        let steps = (wave.duration() / dt * (1.0 + 1e-12)).floor();
-        if steps.is_nan() || steps >= MAX_SAMPLES as f64 {
-            return Err(SeaError::AboveMaximum {
-                name: "samples",
-                value: steps + 1.0,
-                maximum: MAX_SAMPLES as f64,
-            });
-        }
-        let count = steps as usize + 1;
-        let (elevation, slope, method) = match fft_table(&wave, dt, count) {
-            Some((elevation, slope, size)) => (elevation, slope, SamplingMethod::Fft { size }),
-            None => {
-                let components = wave.components().len();
-                if components as f64 * count as f64 > MAX_SUMMATION_TERMS {
-                    return Err(SeaError::AboveMaximum {
-                        name: "components",
-                        value: components as f64,
-                        maximum: (MAX_SUMMATION_TERMS / count as f64).floor(),
-                    });
-                }
-                let (elevation, slope) = (0..count)
-                    .map(|n| wave.elevation_and_slope(n as f64 * dt))
-                    .unzip();
-                (elevation, slope, SamplingMethod::Summation)
-            }
-        };
+        let count = sample_count(&wave, dt)?;
+        let (mut elevation, mut slope) = (Vec::new(), Vec::new());
+        let method = tabulate(&wave, dt, count, &mut elevation, &mut slope)?;
         Ok(Self {
             wave,
             time_step: dt,
@@ -191,6 +168,59 @@ impl SampledWave {
             slope,
             method,
         })
+    }
+
+    /// The same table for seed `seed`, computed in this table's memory:
+    /// the record is the one [`IrregularWaveBuilder::build_sampled`] makes
+    /// with that seed and otherwise the same settings, bit for bit, without
+    /// fresh memory and without integrating the spectrum's cells again
+    /// (their energies do not depend on the seed). Repeated runs over seeds
+    /// (a Monte Carlo) use it.
+    ///
+    /// Returns `false`, leaving the table as it was, when more than the
+    /// phases depends on the seed (a [`FrequencyGrid::Perturbed`] grid or
+    /// [`Amplitudes::Rayleigh`] amplitudes): such a record needs its
+    /// spectrum and is built afresh.
+    ///
+    /// ```
+    /// use gyrostab_sea::{IrregularWave, Jonswap};
+    ///
+    /// let sea = Jonswap::new(1.0, 4.0, 3.3)?;
+    /// let table = |seed| {
+    ///     IrregularWave::builder(&sea)
+    ///         .seed(seed)
+    ///         .duration(60.0)
+    ///         .components(128)
+    ///         .cutoff(8.0)
+    ///         .build_sampled(0.005)
+    /// };
+    /// let mut reused = table(1)?;
+    /// assert!(reused.reseed(2)?);
+    /// let fresh = table(2)?;
+    /// assert_eq!(reused.wave().seed(), 2);
+    /// assert!(reused.slope_samples().iter().zip(fresh.slope_samples()).all(|(a, b)| a.to_bits() == b.to_bits()));
+    /// # Ok::<(), gyrostab_sea::SeaError>(())
+    /// ```
+    ///
+    /// [`IrregularWaveBuilder::build_sampled`]: crate::IrregularWaveBuilder::build_sampled
+    /// [`FrequencyGrid::Perturbed`]: crate::FrequencyGrid::Perturbed
+    /// [`Amplitudes::Rayleigh`]: crate::Amplitudes::Rayleigh
+    ///
+    /// # Errors
+    /// As [`SampledWave::new`] (never for a table that was built).
+    pub fn reseed(&mut self, seed: u64) -> Result<bool> {
+        if !self.wave.redraw_phases(seed) {
+            return Ok(false);
+        }
+        let count = self.elevation.len();
+        self.method = tabulate(
+            &self.wave,
+            self.time_step,
+            count,
+            &mut self.elevation,
+            &mut self.slope,
+        )?;
+        Ok(true)
     }
 
     /// The exact record behind the table.
@@ -272,9 +302,62 @@ impl WaveExcitation for SampledWave {
     }
 }
 
-/// The table by one inverse FFT, when the record's time frequencies are
-/// `n Δω` with `M = 2π/(Δω Δt)` an integer and every `n < M/2`.
-fn fft_table(wave: &IrregularWave, dt: f64, count: usize) -> Option<(Vec<f64>, Vec<f64>, usize)> {
+/// Number of samples of `wave` on a grid of `dt`: `⌊duration/Δt⌋ + 1`.
+fn sample_count(wave: &IrregularWave, dt: f64) -> Result<usize> {
+    let steps = (wave.duration() / dt * (1.0 + 1e-12)).floor();
+    if steps.is_nan() || steps >= MAX_SAMPLES as f64 {
+        return Err(SeaError::AboveMaximum {
+            name: "samples",
+            value: steps + 1.0,
+            maximum: MAX_SAMPLES as f64,
+        });
+    }
+    Ok(steps as usize + 1)
+}
+
+/// Fills `elevation` and `slope` (cleared first, their memory kept) with
+/// the first `count` samples of `wave` on a grid of `dt`: by one inverse
+/// FFT where the frequencies allow it, by summation otherwise.
+fn tabulate(
+    wave: &IrregularWave,
+    dt: f64,
+    count: usize,
+    elevation: &mut Vec<f64>,
+    slope: &mut Vec<f64>,
+) -> Result<SamplingMethod> {
+    elevation.clear();
+    slope.clear();
+    if let Some(size) = fft_table(wave, dt, count, elevation, slope) {
+        return Ok(SamplingMethod::Fft { size });
+    }
+    let components = wave.components().len();
+    if components as f64 * count as f64 > MAX_SUMMATION_TERMS {
+        return Err(SeaError::AboveMaximum {
+            name: "components",
+            value: components as f64,
+            maximum: (MAX_SUMMATION_TERMS / count as f64).floor(),
+        });
+    }
+    elevation.reserve(count);
+    slope.reserve(count);
+    for n in 0..count {
+        let (z, a) = wave.elevation_and_slope(n as f64 * dt);
+        elevation.push(z);
+        slope.push(a);
+    }
+    Ok(SamplingMethod::Summation)
+}
+
+/// The table by one inverse FFT into `elevation` and `slope` (empty on
+/// entry), when the record's time frequencies are `n Δω` with
+/// `M = 2π/(Δω Δt)` an integer and every `n < M/2`; returns `M`.
+fn fft_table(
+    wave: &IrregularWave,
+    dt: f64,
+    count: usize,
+    elevation: &mut Vec<f64>,
+    slope: &mut Vec<f64>,
+) -> Option<usize> {
     let index = wave.uniform_index()?;
     let exact = std::f64::consts::TAU / (index.spacing * dt);
     let size = exact.round();
@@ -312,9 +395,9 @@ fn fft_table(wave: &IrregularWave, dt: f64, count: usize) -> Option<(Vec<f64>, V
             }
         }
         plan.process_with_scratch(spectrum, scratch);
-        let (elevation, slope) = periodic_parts(spectrum, count);
+        periodic_parts(spectrum, count, elevation, slope);
         buffers.release();
-        Some((elevation, slope, size))
+        Some(size)
     })
 }
 
@@ -323,15 +406,19 @@ fn fft_table(wave: &IrregularWave, dt: f64, count: usize) -> Option<(Vec<f64>, V
 /// table longer than one period wraps around. Plain loops over slices, not
 /// an `unzip` of a cycling iterator: that copy took a third as long as the
 /// transform.
-fn periodic_parts(period: &[Complex<f64>], count: usize) -> (Vec<f64>, Vec<f64>) {
-    let mut real = Vec::with_capacity(count);
-    let mut imaginary = Vec::with_capacity(count);
+fn periodic_parts(
+    period: &[Complex<f64>],
+    count: usize,
+    real: &mut Vec<f64>,
+    imaginary: &mut Vec<f64>,
+) {
+    real.reserve(count.saturating_sub(real.len()));
+    imaginary.reserve(count.saturating_sub(imaginary.len()));
     while real.len() < count && !period.is_empty() {
         let part = &period[..(count - real.len()).min(period.len())];
         real.extend(part.iter().map(|z| z.re));
         imaginary.extend(part.iter().map(|z| z.im));
     }
-    (real, imaginary)
 }
 
 /// Largest transform whose buffers a thread keeps between tables (2²⁰
@@ -410,12 +497,17 @@ mod tests {
         let period: Vec<Complex<f64>> = (0..3)
             .map(|k| Complex::new(k as f64, -(k as f64)))
             .collect();
-        let (real, imaginary) = periodic_parts(&period, 7);
+        let parts = |period: &[Complex<f64>], count| {
+            let (mut real, mut imaginary) = (Vec::new(), Vec::new());
+            periodic_parts(period, count, &mut real, &mut imaginary);
+            (real, imaginary)
+        };
+        let (real, imaginary) = parts(&period, 7);
         assert_eq!(real, [0.0, 1.0, 2.0, 0.0, 1.0, 2.0, 0.0]);
         assert_eq!(imaginary, [0.0, -1.0, -2.0, 0.0, -1.0, -2.0, 0.0]);
-        let (real, _) = periodic_parts(&period, 2);
+        let (real, _) = parts(&period, 2);
         assert_eq!(real, [0.0, 1.0]);
-        assert!(periodic_parts(&[], 4).0.is_empty());
+        assert!(parts(&[], 4).0.is_empty());
     }
 
     #[test]
@@ -461,6 +553,76 @@ mod tests {
             bits(table(1, 400).slope_samples()),
             bits(long.slope_samples())
         );
+    }
+
+    #[test]
+    fn a_reseeded_table_is_the_table_built_with_that_seed() {
+        let sea = Jonswap::new(1.0, 4.0, 3.3).unwrap();
+        let builder = |seed: u64| {
+            crate::IrregularWave::builder(&sea)
+                .seed(seed)
+                .duration(30.0)
+                .components(96)
+                .cutoff(7.0)
+        };
+        let bits = |values: &[f64]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        let same = |a: &SampledWave, b: &SampledWave| {
+            assert_eq!(bits(a.slope_samples()), bits(b.slope_samples()));
+            assert_eq!(bits(a.elevation_samples()), bits(b.elevation_samples()));
+            assert_eq!(a.method(), b.method());
+            assert_eq!(a.wave(), b.wave());
+        };
+        // By FFT, with and without a slope response, and by summation on
+        // an equal-energy grid.
+        let response = |c: &crate::WaveComponent| Complex::new(0.3 * c.wavenumber, -c.wavenumber);
+        let mut table = builder(1).build_sampled(0.005).unwrap();
+        let mut responded = builder(1)
+            .build_sampled_with_slope_response(0.005, response)
+            .unwrap();
+        let mut summed = SampledWave::new(
+            builder(1).grid(FrequencyGrid::EqualEnergy).build().unwrap(),
+            0.01,
+        )
+        .unwrap();
+        assert_eq!(summed.method(), SamplingMethod::Summation);
+        for seed in [2, 1, 77] {
+            assert!(table.reseed(seed).unwrap());
+            same(&table, &builder(seed).build_sampled(0.005).unwrap());
+            assert!(responded.reseed(seed).unwrap());
+            same(
+                &responded,
+                &builder(seed)
+                    .build_sampled_with_slope_response(0.005, response)
+                    .unwrap(),
+            );
+            assert!(summed.reseed(seed).unwrap());
+            same(
+                &summed,
+                &SampledWave::new(
+                    builder(seed)
+                        .grid(FrequencyGrid::EqualEnergy)
+                        .build()
+                        .unwrap(),
+                    0.01,
+                )
+                .unwrap(),
+            );
+        }
+        // Frequencies or amplitudes of the seed's own: left as they were.
+        for mut other in [
+            builder(1)
+                .grid(FrequencyGrid::Perturbed)
+                .build_sampled(0.01),
+            builder(1)
+                .amplitudes(Amplitudes::Rayleigh)
+                .build_sampled(0.01),
+        ]
+        .map(Result::unwrap)
+        {
+            let before = other.clone();
+            assert!(!other.reseed(2).unwrap());
+            same(&other, &before);
+        }
     }
 
     #[test]

@@ -818,6 +818,34 @@ impl IrregularWave {
         Ok(record)
     }
 
+    /// Draws the phases of seed `seed` in place, keeping everything else,
+    /// when nothing but the phases depends on the seed: a grid whose
+    /// frequencies are the seed's own ([`FrequencyGrid::Perturbed`]) or
+    /// amplitudes that are ([`Amplitudes::Rayleigh`]) need the spectrum
+    /// again, and the record is left as it was (returns `false`). The
+    /// phases are drawn from the same stream in the same order as
+    /// [`IrregularWaveBuilder::build`] draws them, so the record is the one
+    /// the builder makes with that seed, bit for bit, without the cells'
+    /// energy integrals and the spectrum's scan (a slope response, which
+    /// does not depend on the phases, is kept).
+    pub(crate) fn redraw_phases(&mut self, seed: u64) -> bool {
+        let seed_free = matches!(
+            self.grid,
+            FrequencyGrid::Uniform | FrequencyGrid::EqualEnergy
+        ) && self.amplitudes == Amplitudes::Deterministic;
+        if !seed_free {
+            return false;
+        }
+        let mut phases = Xoshiro256PlusPlus::seed_from_u64(seed);
+        for (component, phase) in self.components.iter_mut().zip(&mut self.phase) {
+            let drawn = TAU * phases.random::<f64>();
+            component.phase = drawn;
+            *phase = drawn;
+        }
+        self.seed = seed;
+        true
+    }
+
     /// The slope's parts in quadrature q_j (rad) after
     /// [`IrregularWave::with_slope_response`], in component order.
     pub fn slope_quadrature(&self) -> Option<&[f64]> {
