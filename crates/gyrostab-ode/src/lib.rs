@@ -58,6 +58,7 @@
 
 mod dopri;
 mod driver;
+mod ensemble;
 mod error;
 mod event;
 mod integrator;
@@ -68,6 +69,7 @@ mod span;
 mod system;
 
 pub use dopri::{DormandPrince, DormandPrinceBuilder};
+pub use ensemble::{EnsembleRk4, EnsembleSystem, LaneObserver, Lanes, lane_of};
 pub use error::{OdeError, Result};
 pub use event::{Direction, Event, EventHit, ZeroCrossing};
 pub use integrator::Integrator;
