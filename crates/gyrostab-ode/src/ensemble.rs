@@ -541,6 +541,7 @@ mod tests {
             let mut alone = Trajectory::default();
             let expected = Rk4::new(0.01)
                 .unwrap()
+                .portable()
                 .integrate(&system, span, y0, output, &mut alone, &[&event])
                 .unwrap();
             let outcome = outcome.unwrap();

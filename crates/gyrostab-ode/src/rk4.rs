@@ -22,6 +22,13 @@ use crate::system::OdeSystem;
 /// events inside a step are evaluated by an RK4 step of the needed length
 /// from the step's start, which keeps them fourth-order accurate.
 ///
+/// On x86-64 CPUs with AVX2 and FMA (detected at run time, no compiler flag
+/// needed) the integration loop, and the right-hand side inlined into it, is
+/// compiled for those instructions and combines the stages with fused
+/// multiply-adds; elsewhere, or with [`Rk4::portable`], it runs the portable
+/// code of the build target. The two agree to round-off, and each gives the
+/// same bits on every run.
+///
 /// # Example
 /// ```
 /// use gyrostab_ode::{Integrator, Rk4, SVector, TimeSpan};
@@ -38,6 +45,7 @@ pub struct Rk4 {
     step: f64,
     event_tolerance: f64,
     max_steps: usize,
+    portable: bool,
 }
 
 impl Rk4 {
@@ -52,7 +60,25 @@ impl Rk4 {
             step: check_step("step", step)?,
             event_tolerance: Self::DEFAULT_EVENT_TOLERANCE,
             max_steps: Self::DEFAULT_MAX_STEPS,
+            portable: false,
         })
+    }
+
+    /// Keeps to the portable instructions of the build target, never the
+    /// fused multiply-adds chosen at run time (see [`Rk4::uses_fused_arithmetic`]):
+    /// the same results on every machine of the target architecture, not
+    /// only on the same machine.
+    pub fn portable(mut self) -> Self {
+        self.portable = true;
+        self
+    }
+
+    /// Whether this integrator's steps run on this machine with fused
+    /// multiply-adds and 256-bit vectors (x86-64 with AVX2 and FMA, detected at
+    /// run time), or on the portable path. The two agree to round-off; each
+    /// is deterministic on its own.
+    pub fn uses_fused_arithmetic(&self) -> bool {
+        !self.portable && fused_arithmetic_available()
     }
 
     /// Sets the tolerance, in time, to which events are located.
@@ -120,10 +146,52 @@ impl<const N: usize, S: OdeSystem<N> + ?Sized> Stage<N> for Unchecked<'_, S> {
     }
 }
 
+/// How a step combines its stages: `y + h·k` in two roundings, or in one
+/// (a fused multiply-add, where the CPU has it).
+pub(crate) trait Arithmetic {
+    /// `y + h·k`, component by component.
+    fn add_scaled<const N: usize>(
+        y: &SVector<f64, N>,
+        h: f64,
+        k: &SVector<f64, N>,
+    ) -> SVector<f64, N>;
+}
+
+/// The portable path: a multiplication, then an addition.
+pub(crate) struct Separate;
+
+impl Arithmetic for Separate {
+    #[inline(always)]
+    fn add_scaled<const N: usize>(
+        y: &SVector<f64, N>,
+        h: f64,
+        k: &SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        y + k * h
+    }
+}
+
+/// The fast path: one fused multiply-add per component. Only instantiated
+/// inside a function compiled for FMA; elsewhere `mul_add` would be a call
+/// into a software fallback.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+pub(crate) struct Fused;
+
+impl Arithmetic for Fused {
+    #[inline(always)]
+    fn add_scaled<const N: usize>(
+        y: &SVector<f64, N>,
+        h: f64,
+        k: &SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        SVector::from_fn(|index, _| k[index].mul_add(h, y[index]))
+    }
+}
+
 /// One RK4 step of length `h` from `(t, y)` whose first stage `k1` is known.
 /// `evaluate` is the right-hand side, checked or not.
 #[inline(always)]
-fn rk4_step<const N: usize>(
+fn rk4_step<const N: usize, A: Arithmetic>(
     t: f64,
     y: &SVector<f64, N>,
     k1: &SVector<f64, N>,
@@ -131,10 +199,24 @@ fn rk4_step<const N: usize>(
     mut evaluate: impl Stage<N>,
 ) -> Result<SVector<f64, N>> {
     let half = 0.5 * h;
-    let k2 = evaluate.at(t + half, &(y + k1 * half))?;
-    let k3 = evaluate.at(t + half, &(y + k2 * half))?;
-    let k4 = evaluate.at(t + h, &(y + k3 * h))?;
-    Ok(y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
+    let k2 = evaluate.at(t + half, &A::add_scaled(y, half, k1))?;
+    let k3 = evaluate.at(t + half, &A::add_scaled(y, half, &k2))?;
+    let k4 = evaluate.at(t + h, &A::add_scaled(y, h, &k3))?;
+    let middle = A::add_scaled(k1, 2.0, &(k2 + k3));
+    Ok(A::add_scaled(y, h / 6.0, &(middle + k4)))
+}
+
+/// Whether this machine runs the fused path: x86-64 with AVX2 and FMA
+/// (detected once and cached by the standard library).
+pub(crate) fn fused_arithmetic_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 /// The right-hand side without the finiteness check, for the hot loop: a
@@ -173,7 +255,7 @@ fn diagnose<const N: usize, S: OdeSystem<N> + ?Sized>(
             None => evaluate(system, time, state, &mut evaluations),
         };
     let mut checked = checked;
-    let failure = checked(t, y).and_then(|k1| rk4_step(t, y, &k1, h, &mut checked));
+    let failure = checked(t, y).and_then(|k1| rk4_step::<N, Separate>(t, y, &k1, h, &mut checked));
     match failure {
         Err(error) => error,
         Ok(_) => {
@@ -201,69 +283,116 @@ impl Integrator for Rk4 {
         S: OdeSystem<N> + ?Sized,
         O: Observer<N> + ?Sized,
     {
-        check_initial_state(&y0)?;
-        let steps = self.step_count(span);
-        if steps > self.max_steps {
-            return Err(OdeError::StepCountExceeded {
-                max_steps: self.max_steps,
-                t: span.t0(),
+        #[cfg(target_arch = "x86_64")]
+        if self.uses_fused_arithmetic() {
+            // SAFETY: AVX2 and FMA were detected on this CPU just now.
+            return unsafe { integrate_fused(self, system, span, y0, output, observer, events) };
+        }
+        integrate_steps::<N, S, O, Separate>(self, system, span, y0, output, observer, events)
+    }
+}
+
+/// [`integrate_steps`] compiled for AVX2 and FMA: the right-hand side, which
+/// is generic and inlined into the loop, is compiled with them too.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn integrate_fused<const N: usize, S, O>(
+    rk4: &Rk4,
+    system: &S,
+    span: TimeSpan,
+    y0: SVector<f64, N>,
+    output: Output,
+    observer: &mut O,
+    events: &[&dyn Event<N>],
+) -> Result<Outcome<N>>
+where
+    S: OdeSystem<N> + ?Sized,
+    O: Observer<N> + ?Sized,
+{
+    integrate_steps::<N, S, O, Fused>(rk4, system, span, y0, output, observer, events)
+}
+
+/// The integration loop, for either arithmetic.
+#[inline(always)]
+fn integrate_steps<const N: usize, S, O, A>(
+    rk4: &Rk4,
+    system: &S,
+    span: TimeSpan,
+    y0: SVector<f64, N>,
+    output: Output,
+    observer: &mut O,
+    events: &[&dyn Event<N>],
+) -> Result<Outcome<N>>
+where
+    S: OdeSystem<N> + ?Sized,
+    O: Observer<N> + ?Sized,
+    A: Arithmetic,
+{
+    check_initial_state(&y0)?;
+    let steps = rk4.step_count(span);
+    if steps > rk4.max_steps {
+        return Err(OdeError::StepCountExceeded {
+            max_steps: rk4.max_steps,
+            t: span.t0(),
+        });
+    }
+    let mut stats = Stats::default();
+    let mut driver = Driver::start(span, &y0, output, observer, events, rk4.event_tolerance)?;
+    let mut t = span.t0();
+    let mut y = y0;
+    for index in 1..=steps {
+        let t_next = if index == steps {
+            span.t_end()
+        } else {
+            span.t0() + index as f64 * rk4.step
+        };
+        let h = t_next - t;
+        let k1 = unchecked(system, t, &y);
+        let y_next = rk4_step::<N, A>(t, &y, &k1, h, Unchecked(system))?;
+        stats.rhs_evaluations += 4;
+        if !y_next.iter().all(|v| v.is_finite()) {
+            return Err(diagnose(system, t, &y, h, &y_next));
+        }
+        stats.accepted_steps += 1;
+        let step = AcceptedStep {
+            t_start: t,
+            t_end: t_next,
+            y_end: y_next,
+        };
+        let evaluations = &mut stats.rhs_evaluations;
+        let terminal = driver.on_step(&step, |time| {
+            rk4_step::<N, A>(
+                t,
+                &y,
+                &k1,
+                time - t,
+                |stage_time: f64, state: &SVector<f64, N>| {
+                    evaluate(system, stage_time, state, evaluations)
+                },
+            )
+        })?;
+        if let Some(hit) = terminal {
+            return Ok(Outcome {
+                t: hit.t,
+                y: hit.y,
+                stop: Stop::TerminalEvent { index: hit.index },
+                events: driver.hits,
+                stats,
             });
         }
-        let mut stats = Stats::default();
-        let mut driver = Driver::start(span, &y0, output, observer, events, self.event_tolerance)?;
-        let mut t = span.t0();
-        let mut y = y0;
-        for index in 1..=steps {
-            let t_next = if index == steps {
-                span.t_end()
-            } else {
-                span.t0() + index as f64 * self.step
-            };
-            let h = t_next - t;
-            let k1 = unchecked(system, t, &y);
-            let y_next = rk4_step(t, &y, &k1, h, Unchecked(system))?;
-            stats.rhs_evaluations += 4;
-            if !y_next.iter().all(|v| v.is_finite()) {
-                return Err(diagnose(system, t, &y, h, &y_next));
-            }
-            stats.accepted_steps += 1;
-            let step = AcceptedStep {
-                t_start: t,
-                t_end: t_next,
-                y_end: y_next,
-            };
-            let evaluations = &mut stats.rhs_evaluations;
-            let terminal = driver.on_step(&step, |time| {
-                rk4_step(
-                    t,
-                    &y,
-                    &k1,
-                    time - t,
-                    |stage_time: f64, state: &SVector<f64, N>| {
-                        evaluate(system, stage_time, state, evaluations)
-                    },
-                )
-            })?;
-            if let Some(hit) = terminal {
-                return Ok(Outcome {
-                    t: hit.t,
-                    y: hit.y,
-                    stop: Stop::TerminalEvent { index: hit.index },
-                    events: driver.hits,
-                    stats,
-                });
-            }
-            t = t_next;
-            y = y_next;
-        }
-        Ok(Outcome {
-            t,
-            y,
-            stop: Stop::Completed,
-            events: driver.hits,
-            stats,
-        })
+        t = t_next;
+        y = y_next;
     }
+    Ok(Outcome {
+        t,
+        y,
+        stop: Stop::Completed,
+        events: driver.hits,
+        stats,
+    })
 }
 
 #[cfg(test)]
@@ -303,5 +432,64 @@ mod tests {
             result,
             Err(OdeError::StepCountExceeded { max_steps: 10, .. })
         ));
+    }
+
+    /// The seed paper's roll system with a double gyro (eq. 30–31), driven
+    /// by a regular moment: non-linear through `cos β`, and long enough for
+    /// round-off to accumulate.
+    fn paper_system(t: f64, y: &SVector<f64, 4>, dy: &mut SVector<f64, 4>) {
+        let cos_precession = y[2].cos();
+        dy[0] = y[1];
+        dy[1] = -0.286 * y[1] - 8.17 * y[0] + 1.47 * (2.86 * t).sin()
+            - 2.0 * 565.0 * y[3] * cos_precession / 3600.0;
+        dy[2] = y[3];
+        dy[3] = (565.0 * y[1] * cos_precession - 50.0 * y[3]) / 0.6;
+    }
+
+    #[test]
+    fn fused_and_portable_paths_agree_to_round_off() {
+        let span = TimeSpan::new(0.0, 150.0).unwrap();
+        let fast = Rk4::new(0.01).unwrap();
+        let portable = fast.portable();
+        assert!(!portable.uses_fused_arithmetic());
+        let mut fast_trajectory = crate::Trajectory::default();
+        let mut portable_trajectory = crate::Trajectory::default();
+        let y0 = SVector::from([0.1, 0.0, 0.0, 0.0]);
+        for (rk4, trajectory) in [
+            (fast, &mut fast_trajectory),
+            (portable, &mut portable_trajectory),
+        ] {
+            rk4.integrate(&paper_system, span, y0, Output::EveryStep, trajectory, &[])
+                .unwrap();
+        }
+        assert_eq!(fast_trajectory.len(), 15_001);
+        let mut largest = 0.0_f64;
+        for (a, b) in fast_trajectory
+            .states
+            .iter()
+            .zip(portable_trajectory.states.iter())
+        {
+            for (x, y) in a.iter().zip(b.iter()) {
+                largest = largest.max((x - y).abs() / (1e-3 + y.abs()));
+            }
+        }
+        // Round-off: each step rounds once less on the fused path; over
+        // 15,000 steps of a damped system that stays near 1e-13.
+        assert!(largest < 1e-11, "paths differ by {largest:e}");
+        if fast.uses_fused_arithmetic() {
+            // The fast path really is another computation, not the same one.
+            assert!(largest > 0.0, "fused path gave the portable bits");
+        }
+    }
+
+    #[test]
+    fn each_path_repeats_its_own_bits() {
+        let span = TimeSpan::new(0.0, 30.0).unwrap();
+        let y0 = SVector::from([0.1, 0.0, 0.0, 0.0]);
+        for rk4 in [Rk4::new(0.01).unwrap(), Rk4::new(0.01).unwrap().portable()] {
+            let first = rk4.solve(&paper_system, span, y0).unwrap().y;
+            let second = rk4.solve(&paper_system, span, y0).unwrap().y;
+            assert_eq!(first.map(f64::to_bits), second.map(f64::to_bits));
+        }
     }
 }
