@@ -2,6 +2,7 @@
 //! metrics, roll reduction and the linearised frequency response.
 
 mod eigen;
+mod ensemble;
 mod error;
 pub mod frequency;
 pub mod limits;
@@ -13,6 +14,7 @@ mod sea;
 mod simulation;
 mod stability;
 
+pub use ensemble::{Ensemble, LANES, Trigonometry};
 pub use error::{Result, SimError};
 pub use metrics::{
     RollReduction, SignalStatistics, Spread, half_cycle_amplitudes, reduction,

@@ -806,3 +806,25 @@ impl Simulation {
         RunResult::from_series(series, &stops, self.output_interval, capsize)
     }
 }
+
+/// What the lanes of an [`Ensemble`](crate::Ensemble) read of a simulation
+/// beside its public accessors.
+impl Simulation {
+    /// The capsize angle the run stops at, if any, rad.
+    pub(crate) fn capsize_setting(&self) -> Option<f64> {
+        self.capsize_angle
+    }
+
+    /// Initial roll angle (rad) and rate (rad/s).
+    pub(crate) fn initial_state(&self) -> [f64; 2] {
+        self.initial_state
+    }
+
+    /// The record as a table, when it is one.
+    pub(crate) fn table(&self) -> Option<&gyrostab_sea::SampledWave> {
+        match &self.record {
+            Record::Table(table) => Some(table.as_ref()),
+            Record::Other(_) => None,
+        }
+    }
+}
