@@ -208,18 +208,10 @@ impl TransferExcitation {
             .hydrodynamics
             .excitation()
             .ok_or(SimError::Missing("excitation database"))?;
-        let frequencies = excitation.frequencies();
-        let (lowest, highest) = (frequencies[0], frequencies[frequencies.len() - 1]);
-        let value = if omega < lowest {
-            excitation.roll_at(lowest, self.heading)? * (omega / lowest).powi(2)
-        } else if omega > highest && omega <= highest * (1.0 + CUTOFF_SLACK) {
-            // A period written to seven digits puts the last frequency a
-            // hair below a round cut-off.
-            excitation.roll_at(highest, self.heading)?
-        } else {
-            excitation.roll_at(omega, self.heading)?
-        };
-        Ok(value / self.moment_per_slope)
+        Ok(
+            crate::frequency::roll_excitation(excitation, omega, self.heading)?
+                / self.moment_per_slope,
+        )
     }
 
     /// Refuses a cut-off above the database's highest frequency.

@@ -297,3 +297,137 @@ fn the_built_in_boat_meets_its_database_rao_gyros_off_and_on() {
         eprintln!("gyros {gyros}: worst relative difference {worst:.4}");
     }
 }
+
+/// σ of the roll over `seeds` time-domain runs of `duration`, pooled.
+fn pooled_roll_std(simulation: &Simulation, seeds: u64, gyros: bool) -> f64 {
+    let mut sum_of_squares = 0.0;
+    let mut count = 0usize;
+    for seed in 0..seeds {
+        let run = simulation.with_seed(seed).unwrap();
+        let result = if gyros {
+            run.run().unwrap()
+        } else {
+            run.run_gyros_off().unwrap()
+        };
+        // The first 30 s are the start-up transient.
+        let start = result.series.time.iter().position(|&t| t >= 30.0).unwrap();
+        for roll in &result.series.roll[start..] {
+            sum_of_squares += roll * roll;
+            count += 1;
+        }
+    }
+    (sum_of_squares / count as f64).sqrt()
+}
+
+#[test]
+fn the_frequency_domain_takes_the_hulls_excitation_as_the_time_domain_does() {
+    use gyrostab_sim::frequency::predict_vessel_in_sea;
+    // The built-in boat with its BEM database in a mild beam sea (σ_φ about
+    // 0.8°: the roll stays on the linear part of the hull's GZ and the
+    // precession far from the stops; at Hs 0.15 m, σ_φ 4.4°, the time
+    // domain rolls 7 % more than the linear prediction): the
+    // frequency-domain σ from S_M = |X44|² S_ζ against 16 seeds of the
+    // time domain's transfer excitation.
+    let vessel = presets::jh750_bem_stand_in();
+    let sea = Jonswap::new(0.03, 3.0, 3.3).unwrap();
+    let cutoff = 6.0;
+    let pair = jh750_stand_in_pair();
+    let prediction = predict_vessel_in_sea(
+        &vessel,
+        pair.units(),
+        &sea,
+        cutoff,
+        WaveExcitationModel::Automatic,
+    )
+    .unwrap();
+    let simulation = Simulation::builder()
+        .vessel(&vessel)
+        .double_gyro(pair)
+        .sea(Sea::irregular(sea, 0, 256, cutoff))
+        .duration(180.0)
+        .build()
+        .unwrap();
+    for (gyros, predicted) in [
+        (false, prediction.off.roll_std),
+        (true, prediction.on.roll_std),
+    ] {
+        let simulated = pooled_roll_std(&simulation, 16, gyros);
+        let error = simulated / predicted - 1.0;
+        eprintln!(
+            "gyros {gyros}: σ_φ time {:.4}°, frequency {:.4}°, {:+.2} %",
+            simulated.to_degrees(),
+            predicted.to_degrees(),
+            100.0 * error
+        );
+        assert!(
+            error.abs() < 0.05,
+            "gyros {gyros}: {simulated} vs {predicted}"
+        );
+    }
+    // The slope model predicts another roll for this hull: the database's
+    // excitation is not Δ·GM·k.
+    let slope = predict_vessel_in_sea(
+        &vessel,
+        jh750_stand_in_pair().units(),
+        &sea,
+        cutoff,
+        WaveExcitationModel::Slope,
+    )
+    .unwrap();
+    assert!((slope.off.roll_std / prediction.off.roll_std - 1.0).abs() > 0.05);
+}
+
+#[test]
+fn the_froude_krylov_moment_spectrum_is_the_slope_spectrum() {
+    use gyrostab_sim::frequency::predict_vessel_in_sea;
+    // X(ω, 90°) = −i Δ·GM·k as a database: the frequency domain's moment
+    // spectrum |X|² S_ζ is the slope model's (Δ·GM)² k² S_ζ, up to the
+    // linear interpolation of k ∝ ω² between database frequencies.
+    let boat = presets::jh750_linear_stand_in();
+    let moment_per_slope = boat.displacement_weight() * boat.metacentric_height();
+    let omegas = frequencies();
+    let force = omegas
+        .iter()
+        .map(|&w| {
+            Vector2::new(
+                Complex::new(0.0, 0.0),
+                Complex::new(0.0, -moment_per_slope * w * w / GRAVITY),
+            )
+        })
+        .collect();
+    let excitation =
+        ExcitationCoefficients::new(omegas, vec![std::f64::consts::FRAC_PI_2], force).unwrap();
+    let vessel = with_hydrodynamics(database(600.0, Some(&memory()), 0.0, Some(excitation)));
+    let sea = Jonswap::new(0.5, 3.0, 3.3).unwrap();
+    let pair = jh750_stand_in_pair();
+    let predict = |model| predict_vessel_in_sea(&vessel, pair.units(), &sea, 8.0, model).unwrap();
+    let (transfer, slope) = (
+        predict(WaveExcitationModel::Transfer),
+        predict(WaveExcitationModel::Slope),
+    );
+    for (a, b) in [
+        (transfer.off.roll_std, slope.off.roll_std),
+        (transfer.on.roll_std, slope.on.roll_std),
+        (transfer.on.precession_std[0], slope.on.precession_std[0]),
+    ] {
+        assert!((a / b - 1.0).abs() < 2e-4, "{a} vs {b}");
+    }
+    // Above the database's highest frequency the excitation is unknown.
+    let refused = predict_vessel_in_sea(
+        &vessel,
+        pair.units(),
+        &sea,
+        9.0,
+        WaveExcitationModel::Transfer,
+    );
+    assert!(refused.is_err_and(|error| error.to_string().contains("cutoff")));
+    // Without a database the transfer model is refused, named.
+    let plain = predict_vessel_in_sea(
+        &boat,
+        pair.units(),
+        &sea,
+        8.0,
+        WaveExcitationModel::Transfer,
+    );
+    assert!(plain.is_err_and(|error| error.to_string().contains("excitation")));
+}
