@@ -447,13 +447,15 @@ def machine():
 
 
 def criterion_median(directory, group, function):
-    """criterion's median (s) of one case from `directory`, or None."""
+    """criterion's median (s) of one case from `directory` and the estimate's
+    age (s), or (None, None)."""
     path = Path(directory) / group / function / "new" / "estimates.json"
     try:
         with open(path) as file:
-            return json.load(file)["median"]["point_estimate"] * 1e-9
+            median = json.load(file)["median"]["point_estimate"] * 1e-9
+        return median, time.time() - path.stat().st_mtime
     except (OSError, KeyError, ValueError):
-        return None
+        return None, None
 
 
 def main():
@@ -574,7 +576,10 @@ def main():
     criterion = {}
     if args.criterion:
         for key, (group, function) in CRITERION_CASES.items():
-            criterion[key] = criterion_median(args.criterion, group, function)
+            criterion[key], age = criterion_median(args.criterion, group, function)
+            # A ratio is only meaningful against a run of the same sitting.
+            if age is not None and age > 3600.0:
+                print(f"  warning: criterion's {group}/{function} is {age / 60.0:.0f} min old, not of this sitting")
         pairs = {
             "rk4_final_state_vs_numba": ("rk4_final_state", "rk4_numba_final_state"),
             "rk4_final_state_vs_numba_constants_frozen": ("rk4_final_state", "rk4_numba_constants_frozen_final_state"),
