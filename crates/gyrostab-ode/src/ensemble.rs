@@ -51,6 +51,7 @@ pub trait LaneObserver<const N: usize> {
 }
 
 impl<const N: usize, F: FnMut(usize, f64, &SVector<f64, N>)> LaneObserver<N> for F {
+    #[inline]
     fn observe(&mut self, lane: usize, t: f64, y: &SVector<f64, N>) {
         self(lane, t, y)
     }
@@ -199,8 +200,13 @@ impl EnsembleRk4 {
         let mut t = span.t0();
         let mut y = y0;
         let mut k1 = [[0.0; L]; N];
+        let mut active = [false; L];
+        for (flag, state) in active.iter_mut().zip(&lanes) {
+            *flag = state.active;
+        }
+        let mut after = vec![0.0; events.len()];
         for index in 1..=steps {
-            if lanes.iter().all(|lane| !lane.active) {
+            if !active.iter().any(|&active| active) {
                 break;
             }
             let t_next = if index == steps {
@@ -211,31 +217,59 @@ impl EnsembleRk4 {
             let h = t_next - t;
             system.rhs(t, &y, &mut k1);
             let y_next = rk4_lanes(system, t, &y, &k1, h);
-            for state in lanes.iter_mut() {
-                if state.active {
-                    state.stats.rhs_evaluations += 4;
-                }
-            }
-            // Each active lane: its finiteness, then its events, as
-            // [`Rk4`](crate::Rk4)'s driver handles one run.
+            // The common step, kept to a few tests: every lane finite, no
+            // event crossed, the output on the step's end.
+            let all_finite = y_next
+                .iter()
+                .all(|component| component.iter().all(|v| v.is_finite()));
             let mut stop_times = [t_next; L];
             let mut terminal: [Option<EventHit<N>>; L] = [None; L];
             for lane in 0..L {
-                let state = &mut lanes[lane];
-                if !state.active {
+                if !active[lane] {
                     continue;
                 }
+                let state = &mut lanes[lane];
+                state.stats.rhs_evaluations += 4;
                 let y_end = lane_of(&y_next, lane);
-                if let Some(component) = y_end.iter().position(|v| !v.is_finite()) {
+                if !all_finite && let Some(component) = y_end.iter().position(|v| !v.is_finite()) {
                     let error = OdeError::NonFiniteState {
                         t: t_next,
                         component,
                         value: y_end[component],
                     };
                     retire(state, Err(error));
+                    active[lane] = false;
                     continue;
                 }
                 state.stats.accepted_steps += 1;
+                if events.is_empty() {
+                    continue;
+                }
+                // Each event's value at the step's end; located (as
+                // [`Rk4`](crate::Rk4)'s driver locates it) only when one
+                // changed sign.
+                let mut crossed = false;
+                let mut failed = None;
+                for (event_index, event) in events.iter().enumerate() {
+                    match event_value(*event, event_index, t_next, &y_end) {
+                        Ok(value) => {
+                            after[event_index] = value;
+                            crossed |= event
+                                .direction()
+                                .is_crossing(state.previous_values[event_index], value);
+                        }
+                        Err(error) => failed = Some(error),
+                    }
+                }
+                if let Some(error) = failed {
+                    retire(state, Err(error));
+                    active[lane] = false;
+                    continue;
+                }
+                if !crossed {
+                    state.previous_values.copy_from_slice(&after);
+                    continue;
+                }
                 let mut evaluations = 0;
                 let mut interpolate = |time: f64| -> Result<SVector<f64, N>> {
                     evaluations += 3;
@@ -244,6 +278,7 @@ impl EnsembleRk4 {
                 match locate_events(
                     events,
                     &mut state.previous_values,
+                    &after,
                     &mut state.hits,
                     (t, t_next, &y_end),
                     self.event_tolerance,
@@ -254,7 +289,10 @@ impl EnsembleRk4 {
                         terminal[lane] = Some(hit);
                     }
                     Ok(None) => {}
-                    Err(error) => retire(state, Err(error)),
+                    Err(error) => {
+                        retire(state, Err(error));
+                        active[lane] = false;
+                    }
                 }
                 state.stats.rhs_evaluations += evaluations;
             }
@@ -264,7 +302,7 @@ impl EnsembleRk4 {
                 Output::None => {}
                 Output::EveryStep => {
                     for lane in 0..L {
-                        if !lanes[lane].active {
+                        if !active[lane] {
                             continue;
                         }
                         match &terminal[lane] {
@@ -275,39 +313,47 @@ impl EnsembleRk4 {
                 }
                 Output::Grid { interval } => {
                     let slack = GRID_SLACK * h;
+                    let any_terminal = terminal.iter().any(Option::is_some);
                     loop {
                         let grid_time = span.t0() + next_grid_index as f64 * interval;
                         let on_step_end = (grid_time - t_next).abs() <= slack;
-                        let wanted: [bool; L] = std::array::from_fn(|lane| {
-                            lanes[lane].active
+                        let mut wanted = [false; L];
+                        let mut inside = false;
+                        for lane in 0..L {
+                            wanted[lane] = active[lane]
                                 && if terminal[lane].is_some() {
                                     grid_time <= stop_times[lane]
                                 } else {
                                     on_step_end || grid_time <= t_next
-                                }
-                        });
+                                };
+                            inside |= wanted[lane] && (terminal[lane].is_some() || !on_step_end);
+                        }
                         if !wanted.iter().any(|&wanted| wanted) {
                             break;
                         }
-                        // Interpolated (for every lane at once) unless the
-                        // time is the step's end.
-                        let inside = wanted
-                            .iter()
-                            .zip(&terminal)
-                            .any(|(&wanted, hit)| wanted && (hit.is_some() || !on_step_end));
-                        let interpolated =
-                            inside.then(|| rk4_lanes(system, t, &y, &k1, grid_time - t));
-                        for lane in 0..L {
-                            if !wanted[lane] {
-                                continue;
+                        if on_step_end && !any_terminal {
+                            for lane in 0..L {
+                                if wanted[lane] {
+                                    observer.observe(lane, grid_time, &lane_of(&y_next, lane));
+                                }
                             }
-                            let state = if terminal[lane].is_none() && on_step_end {
-                                lane_of(&y_next, lane)
-                            } else {
-                                lanes[lane].stats.rhs_evaluations += 3;
-                                lane_of(interpolated.as_ref().unwrap_or(&y_next), lane)
-                            };
-                            observer.observe(lane, grid_time, &state);
+                        } else {
+                            // Interpolated for every lane at once, unless
+                            // the time is the step's end.
+                            let interpolated =
+                                inside.then(|| rk4_lanes(system, t, &y, &k1, grid_time - t));
+                            for lane in 0..L {
+                                if !wanted[lane] {
+                                    continue;
+                                }
+                                let state = if terminal[lane].is_none() && on_step_end {
+                                    lane_of(&y_next, lane)
+                                } else {
+                                    lanes[lane].stats.rhs_evaluations += 3;
+                                    lane_of(interpolated.as_ref().unwrap_or(&y_next), lane)
+                                };
+                                observer.observe(lane, grid_time, &state);
+                            }
                         }
                         next_grid_index += 1;
                     }
@@ -316,7 +362,7 @@ impl EnsembleRk4 {
             for lane in 0..L {
                 if let Some(hit) = terminal[lane].take() {
                     let state = &mut lanes[lane];
-                    if state.active {
+                    if active[lane] {
                         let outcome = Outcome {
                             t: hit.t,
                             y: hit.y,
@@ -325,13 +371,14 @@ impl EnsembleRk4 {
                             stats: state.stats,
                         };
                         retire(state, Ok(outcome));
+                        active[lane] = false;
                     }
                 }
             }
             // Retired lanes keep their last state: frozen, finite, unread.
             for (component, next) in y.iter_mut().zip(&y_next) {
                 for lane in 0..L {
-                    if lanes[lane].active {
+                    if active[lane] {
                         component[lane] = next[lane];
                     }
                 }
@@ -435,11 +482,13 @@ fn event_value<const N: usize>(
     }
 }
 
-/// One lane's events over the step `(t_start, t_end, y_end)`, as
-/// [`Rk4`](crate::Rk4)'s driver locates them; returns the terminal hit.
+/// One lane's events over the step `(t_start, t_end, y_end)`, whose values
+/// at the step's end are `after_values`, as [`Rk4`](crate::Rk4)'s driver
+/// locates them; returns the terminal hit.
 fn locate_events<const N: usize>(
     events: &[&dyn Event<N>],
     previous_values: &mut [f64],
+    after_values: &[f64],
     hits: &mut Vec<EventHit<N>>,
     (t_start, t_end, y_end): (f64, f64, &SVector<f64, N>),
     tolerance: f64,
@@ -448,7 +497,7 @@ fn locate_events<const N: usize>(
     let first_new = hits.len();
     for (index, event) in events.iter().enumerate() {
         let before = previous_values[index];
-        let after = event_value(*event, index, t_end, y_end)?;
+        let after = after_values[index];
         previous_values[index] = after;
         if !event.direction().is_crossing(before, after) {
             continue;

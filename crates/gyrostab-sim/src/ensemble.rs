@@ -431,6 +431,17 @@ impl LaneUnit {
     }
 }
 
+/// How a lane evaluates GZ(φ) (as [`Restoring::gz`] does).
+#[derive(Clone, Copy)]
+enum LaneRestoring {
+    /// GM φ.
+    Linear(f64),
+    /// φ (g1 + φ² (g3 + φ² g5)).
+    Polynomial([f64; 3]),
+    /// Any other law, lane by lane.
+    Other,
+}
+
 /// The coupled roll and gyro equations ([`crate::model::CoupledModel`],
 /// [`crate::model::FoldedPair`]) in four lanes: states (φ, φ', β₁, β₁', …).
 struct LaneModel<'a, const U: usize> {
@@ -439,9 +450,8 @@ struct LaneModel<'a, const U: usize> {
     /// [`RollModel::wave_moment`] computes it.
     moment_per_slope: f64,
     inverse_total_inertia: f64,
-    /// The polynomial GZ's coefficients, when the restoring law is one
-    /// (any other law is evaluated lane by lane).
-    polynomial: Option<[f64; 3]>,
+    /// The righting arm law, vectorised where it is linear or a polynomial.
+    restoring: LaneRestoring,
     units: [LaneUnit; U],
     tables: [&'a SampledWave; LANES],
     folded: bool,
@@ -462,9 +472,10 @@ impl<'a, const U: usize> LaneModel<'a, U> {
                 * roll.metacentric_height()
                 * roll.wave_slope_coefficient(),
             inverse_total_inertia: 1.0 / roll.total_inertia(),
-            polynomial: match roll.restoring() {
-                Restoring::Polynomial(p) => Some([p.g1(), p.g3(), p.g5()]),
-                _ => None,
+            restoring: match roll.restoring() {
+                Restoring::Linear { gm } => LaneRestoring::Linear(gm),
+                Restoring::Polynomial(p) => LaneRestoring::Polynomial([p.g1(), p.g3(), p.g5()]),
+                _ => LaneRestoring::Other,
             },
             units: std::array::from_fn(|index| {
                 LaneUnit::new(std::array::from_fn(|lane| &units[lane][index]))
@@ -496,7 +507,8 @@ impl<const U: usize, const N: usize> EnsembleSystem<N, LANES> for LaneModel<'_, 
         let zero = f64x4::ZERO;
         let roll = f64x4::new(y[0]);
         let roll_rate = f64x4::new(y[1]);
-        let slope = f64x4::new(std::array::from_fn(|lane| self.tables[lane].slope(t)));
+        let [a, b, c, d] = self.tables;
+        let slope = f64x4::new([a.slope(t), b.slope(t), c.slope(t), d.slope(t)]);
         let mut moment = f64x4::splat(self.moment_per_slope) * slope;
         for (index, unit) in self.units.iter().enumerate() {
             let beta = f64x4::new(y[2 + 2 * index]);
@@ -535,14 +547,19 @@ impl<const U: usize, const N: usize> EnsembleSystem<N, LANES> for LaneModel<'_, 
             * (f64x4::splat(damping.linear())
                 + f64x4::splat(damping.quadratic()) * roll_rate.abs()
                 + f64x4::splat(damping.cubic()) * roll_rate * roll_rate);
-        let restoring_moment = match self.polynomial {
-            Some([g1, g3, g5]) => {
+        let restoring_moment = match self.restoring {
+            LaneRestoring::Linear(gm) => {
+                f64x4::splat(self.roll.weight()) * (f64x4::splat(gm) * roll)
+            }
+            LaneRestoring::Polynomial([g1, g3, g5]) => {
                 let phi2 = roll * roll;
                 let gz =
                     roll * (f64x4::splat(g1) + phi2 * (f64x4::splat(g3) + phi2 * f64x4::splat(g5)));
                 f64x4::splat(self.roll.weight()) * gz
             }
-            None => f64x4::new(roll.to_array().map(|phi| self.roll.restoring_moment(phi))),
+            LaneRestoring::Other => {
+                f64x4::new(roll.to_array().map(|phi| self.roll.restoring_moment(phi)))
+            }
         };
         dy[0] = y[1];
         dy[1] = ((moment - damping_moment - restoring_moment)
