@@ -3,7 +3,7 @@
 //! each criterion holds, and the weighted share of time all hold.
 
 use gyrostab_gyro::{DoubleGyro, GyroUnit};
-use gyrostab_hydro::{RollModel, Vessel};
+use gyrostab_hydro::{ExcitationCoefficients, RollModel, Vessel};
 use gyrostab_sea::{CosineSpreading, GRAVITY};
 use gyrostab_sim::frequency::LinearisedSystem;
 
@@ -30,6 +30,7 @@ const REFERENCE_HS: f64 = 0.01;
 #[derive(Debug, Clone, Default)]
 pub struct OperabilityBuilder {
     roll: Option<RollModel>,
+    excitation: Option<ExcitationCoefficients>,
     units: Vec<GyroUnit>,
     climate: Option<ScatterDiagram>,
     profile: Option<OperationalProfile>,
@@ -41,15 +42,30 @@ pub struct OperabilityBuilder {
 }
 
 impl OperabilityBuilder {
-    /// The vessel (its roll model).
+    /// The vessel: its roll model, and its excitation database when it has
+    /// one (the wave moment then comes from X₄₄(ω, β), see
+    /// [`crate::response`]; [`OperabilityBuilder::slope_model`] keeps the
+    /// slope model).
     pub fn vessel(mut self, vessel: &Vessel) -> Self {
         self.roll = Some(vessel.roll_model());
+        self.excitation = vessel
+            .hydrodynamics()
+            .and_then(|hydrodynamics| hydrodynamics.excitation())
+            .cloned();
         self
     }
 
-    /// The roll model directly.
+    /// The roll model alone (the slope model's wave moment).
     pub fn roll_model(mut self, roll: RollModel) -> Self {
         self.roll = Some(roll);
+        self.excitation = None;
+        self
+    }
+
+    /// The wave moment by the slope model Δ·GM·r·α even for a vessel with
+    /// an excitation database (whose excitation is used otherwise).
+    pub fn slope_model(mut self) -> Self {
+        self.excitation = None;
         self
     }
 
@@ -170,16 +186,20 @@ impl OperabilityBuilder {
                 "a JONSWAP peak enhancement in [1, 20]",
             )?;
         }
-        let grid = WaveGrid::new(
-            self.cutoff.unwrap_or(DEFAULT_CUTOFF),
-            self.panels.unwrap_or(DEFAULT_PANELS),
-        )?;
+        let cutoff = match (&self.excitation, self.cutoff) {
+            (Some(excitation), cutoff) => {
+                check_database(excitation, cutoff, &profile, self.crests)?
+            }
+            (None, cutoff) => cutoff.unwrap_or(DEFAULT_CUTOFF),
+        };
+        let grid = WaveGrid::new(cutoff, self.panels.unwrap_or(DEFAULT_PANELS))?;
         let off = LinearisedSystem::without_gyros(&roll)?;
         let on = LinearisedSystem::new(&roll, &self.units)?;
         off.check_stationary()?;
         on.check_stationary()?;
         Ok(Operability {
             roll,
+            excitation: self.excitation,
             units: self.units,
             climate,
             profile,
@@ -191,6 +211,58 @@ impl OperabilityBuilder {
             on,
         })
     }
+}
+
+/// How far (relative) a cut-off may pass a database's highest frequency:
+/// the rounding of a period written to seven digits.
+const CUTOFF_SLACK: f64 = 1e-6;
+
+/// The cut-off for a vessel with an excitation database: the one given, at
+/// most the database's highest frequency, or by default the lower of that
+/// and [`DEFAULT_CUTOFF`]; and the database's headings must cover the
+/// profile's (all of 0–π for a short-crested sea).
+fn check_database(
+    excitation: &ExcitationCoefficients,
+    cutoff: Option<f64>,
+    profile: &OperationalProfile,
+    crests: Crests,
+) -> Result<f64> {
+    let frequencies = excitation.frequencies();
+    let highest = frequencies[frequencies.len() - 1];
+    let cutoff = cutoff.unwrap_or(DEFAULT_CUTOFF.min(highest));
+    if cutoff > highest * (1.0 + CUTOFF_SLACK) {
+        return Err(OperabilityError::InvalidSetting {
+            name: "cutoff".into(),
+            value: cutoff,
+            expected: "at most the vessel's hydrodynamic database's highest frequency \
+                       (its excitation is not known above it)",
+        });
+    }
+    let headings = excitation.headings();
+    let (first, last) = (headings[0], headings[headings.len() - 1]);
+    let slack = 1e-9;
+    let covered = |beta: f64| beta >= first - slack && beta <= last + slack;
+    match crests {
+        Crests::Short(_) if !(covered(0.0) && covered(std::f64::consts::PI)) => {
+            return Err(OperabilityError::InvalidSetting {
+                name: "spreading".into(),
+                value: last.to_degrees(),
+                expected: "a database with headings from 0 to 180 deg for a short-crested \
+                           sea (the value is its last heading, deg)",
+            });
+        }
+        _ => {}
+    }
+    for (index, heading) in profile.headings().iter().enumerate() {
+        if !covered(heading.angle) {
+            return Err(OperabilityError::InvalidSetting {
+                name: format!("headings[{index}]"),
+                value: heading.angle.to_degrees(),
+                expected: "a heading (deg) within the vessel's hydrodynamic database's headings",
+            });
+        }
+    }
+    Ok(cutoff)
 }
 
 /// The operability of a vessel with and without its gyros over a wave
@@ -218,6 +290,7 @@ impl OperabilityBuilder {
 #[derive(Debug, Clone)]
 pub struct Operability {
     roll: RollModel,
+    excitation: Option<ExcitationCoefficients>,
     units: Vec<GyroUnit>,
     climate: ScatterDiagram,
     profile: OperationalProfile,
@@ -343,6 +416,12 @@ impl Operability {
         &self.roll
     }
 
+    /// The vessel's excitation database, when the wave moment comes from
+    /// it.
+    pub fn excitation(&self) -> Option<&ExcitationCoefficients> {
+        self.excitation.as_ref()
+    }
+
     /// The spectrum family.
     pub fn spectrum_family(&self) -> SpectrumFamily {
         self.family
@@ -383,23 +462,18 @@ impl Operability {
         let headings = self.profile.headings();
         let speeds = self.profile.speeds();
         let mut tables = Vec::with_capacity(headings.len() * speeds.len());
+        let moment_per_slope = self.off.wave_moment_per_slope();
         for heading in headings {
+            let inputs = self.grid.inputs(
+                heading.angle,
+                self.crests,
+                self.excitation.as_ref(),
+                moment_per_slope,
+            )?;
             for speed in speeds {
                 tables.push((
-                    ResponseTable::new(
-                        &self.off,
-                        &self.grid,
-                        speed.speed,
-                        heading.angle,
-                        self.crests,
-                    ),
-                    ResponseTable::new(
-                        &self.on,
-                        &self.grid,
-                        speed.speed,
-                        heading.angle,
-                        self.crests,
-                    ),
+                    ResponseTable::new(&self.off, &self.grid, speed.speed, heading.angle, &inputs),
+                    ResponseTable::new(&self.on, &self.grid, speed.speed, heading.angle, &inputs),
                 ));
             }
         }

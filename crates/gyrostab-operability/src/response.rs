@@ -23,11 +23,22 @@
 //! Gauss–Legendre quadrature on equal panels; the transfer functions are
 //! tabulated once per heading and speed, and every sea is then a dot
 //! product with its spectrum on the same nodes.
+//!
+//! A vessel with a hydrodynamic database takes its wave moment from the
+//! database's excitation X₄₄(ω, β) instead of the slope model: the factor
+//! share (ω²/g)² becomes E(ω, μ)/(Δ·GM·r)², with E = |X₄₄(ω, μ)|²
+//! long-crested and ∫ D(θ) |X₄₄(ω, μ + θ)|² dθ short-crested (the
+//! directions folded onto 0–π by the hull's port–starboard symmetry). For
+//! X₄₄ = Δ·GM·k sin β, the long-wave Froude–Krylov moment, that is the
+//! slope model exactly. The database is a zero-speed one: X₄₄ is taken at
+//! the wave frequency, the response at the encounter frequency, which is
+//! the usual approximation at low Froude numbers.
 
+use gyrostab_hydro::ExcitationCoefficients;
 use gyrostab_sea::{
     CosineSpreading, GRAVITY, Spectrum, encounter_frequency, long_crested_beam_sea_share,
 };
-use gyrostab_sim::frequency::LinearisedSystem;
+use gyrostab_sim::frequency::{LinearisedSystem, roll_excitation};
 
 use crate::error::{OperabilityError, Result, positive};
 
@@ -112,6 +123,88 @@ impl WaveGrid {
     pub fn sample<S: Spectrum + ?Sized>(&self, spectrum: &S) -> Vec<f64> {
         self.nodes.iter().map(|&w| spectrum.density(w)).collect()
     }
+
+    /// The wave input at each node for a ship on `heading` (rad), in
+    /// equivalent slope² per unit elevation density times the quadrature
+    /// weight: share (ω²/g)² by the slope model, E(ω, μ)/(Δ·GM·r)² from
+    /// `excitation` (the module's model); `moment_per_slope` is Δ·GM·r.
+    ///
+    /// # Errors
+    /// [`OperabilityError::Sim`] if the database cannot be interpolated at
+    /// a node or direction (a heading outside its headings).
+    pub fn inputs(
+        &self,
+        heading: f64,
+        crests: Crests,
+        excitation: Option<&ExcitationCoefficients>,
+        moment_per_slope: f64,
+    ) -> Result<Vec<f64>> {
+        let Some(excitation) = excitation else {
+            let share = crests.beam_sea_share(heading);
+            return Ok(self
+                .nodes
+                .iter()
+                .zip(&self.weights)
+                .map(|(&omega, &weight)| {
+                    let slope = omega * omega / GRAVITY;
+                    weight * share * slope * slope
+                })
+                .collect());
+        };
+        let directions = match crests {
+            Crests::Long => vec![(folded_heading(heading), 1.0)],
+            Crests::Short(spreading) => spreading_directions(&spreading, heading),
+        };
+        let scale = 1.0 / (moment_per_slope * moment_per_slope);
+        self.nodes
+            .iter()
+            .zip(&self.weights)
+            .map(|(&omega, &weight)| {
+                let mut energy = 0.0;
+                for &(beta, share) in &directions {
+                    energy += share * roll_excitation(excitation, omega, beta)?.norm_sqr();
+                }
+                Ok(weight * energy * scale)
+            })
+            .collect()
+    }
+}
+
+/// Directions of a short-crested sea's quadrature: points on θ ∈ [−π, π).
+const SPREADING_DIRECTIONS: usize = 144;
+
+/// A heading folded onto [0, π]: a hull symmetric port to starboard meets
+/// waves from β and −β with moments of the same modulus.
+fn folded_heading(beta: f64) -> f64 {
+    let wrapped = beta.rem_euclid(std::f64::consts::TAU);
+    if wrapped > std::f64::consts::PI {
+        std::f64::consts::TAU - wrapped
+    } else {
+        wrapped
+    }
+}
+
+/// The directions μ + θ (folded) and their shares D(θ) Δθ of a cos-2s
+/// spreading about `heading`, by the periodic trapezoidal rule (spectrally
+/// accurate for a smooth periodic integrand), the shares normalised to sum
+/// to one so that the sea's energy is kept exactly.
+fn spreading_directions(spreading: &CosineSpreading, heading: f64) -> Vec<(f64, f64)> {
+    let step = std::f64::consts::TAU / SPREADING_DIRECTIONS as f64;
+    let mut directions: Vec<(f64, f64)> = (0..SPREADING_DIRECTIONS)
+        .map(|q| {
+            let theta = -std::f64::consts::PI + (q as f64 + 0.5) * step;
+            (
+                folded_heading(heading + theta),
+                spreading.density(theta) * step,
+            )
+        })
+        .filter(|&(_, share)| share > 0.0)
+        .collect();
+    let total: f64 = directions.iter().map(|&(_, share)| share).sum();
+    for direction in &mut directions {
+        direction.1 /= total;
+    }
+    directions
 }
 
 /// How the waves spread about their mean direction.
@@ -183,15 +276,15 @@ pub struct ResponseTable {
 }
 
 impl ResponseTable {
-    /// Tabulates `system` met at `speed` (m/s) on `heading` (rad).
+    /// Tabulates `system` met at `speed` (m/s) on `heading` (rad), with the
+    /// wave input `inputs` of [`WaveGrid::inputs`] at that heading.
     pub fn new(
         system: &LinearisedSystem,
         grid: &WaveGrid,
         speed: f64,
         heading: f64,
-        crests: Crests,
+        inputs: &[f64],
     ) -> Self {
-        let share = crests.beam_sea_share(heading);
         let units = system.gyros().len();
         let count = grid.nodes.len();
         let mut roll = [
@@ -203,10 +296,8 @@ impl ResponseTable {
             .map(|_| [Vec::with_capacity(count), Vec::with_capacity(count)])
             .collect();
         let gain = system.wave_moment_per_slope();
-        for (&omega, &weight) in grid.nodes.iter().zip(&grid.weights) {
+        for (&omega, &input) in grid.nodes.iter().zip(inputs) {
             let encounter = encounter_frequency(omega, speed, heading).abs();
-            let slope = omega * omega / GRAVITY;
-            let input = weight * share * slope * slope;
             let e2 = encounter * encounter;
             let r = system.roll_per_slope(encounter).norm_sqr() * input;
             roll[0].push(r);
@@ -258,13 +349,9 @@ mod tests {
             LinearisedSystem::without_gyros(&roll).unwrap(),
             LinearisedSystem::new(&roll, pair.units()).unwrap(),
         ] {
-            let table = ResponseTable::new(
-                &system,
-                &grid,
-                0.0,
-                std::f64::consts::FRAC_PI_2,
-                Crests::Long,
-            );
+            let beam = std::f64::consts::FRAC_PI_2;
+            let inputs = grid.inputs(beam, Crests::Long, None, 1.0).unwrap();
+            let table = ResponseTable::new(&system, &grid, 0.0, beam, &inputs);
             for sea in [
                 Box::new(PiersonMoskowitz::from_hs_tp(1.0, 8.8).unwrap()) as Box<dyn Spectrum>,
                 Box::new(Jonswap::new(0.5, 2.5, 3.3).unwrap()),
@@ -298,5 +385,54 @@ mod tests {
             .sum();
         let reference = SlopeSpectrum::new(sea, 6.0).unwrap().rms_slope().unwrap();
         assert!((slope.sqrt() / reference - 1.0).abs() < 1e-6);
+    }
+
+    /// A database whose excitation is the long-wave Froude–Krylov moment
+    /// X = −i Δ·GM·k sin β, at headings every 2.5° from 0 to 180°: its wave
+    /// input is the slope model's, long- and short-crested, at any heading,
+    /// up to the linear interpolation of sin β between headings.
+    #[test]
+    fn a_froude_krylov_database_is_the_slope_model_at_every_heading() {
+        use nalgebra::{Complex, Vector2};
+        let moment_per_slope = 2.0e5;
+        let frequencies: Vec<f64> = (1..=160).map(|k| 0.05 * f64::from(k)).collect();
+        let headings: Vec<f64> = (0..=72)
+            .map(|k| (2.5 * f64::from(k)).to_radians())
+            .collect();
+        let mut force = Vec::new();
+        for &beta in &headings {
+            for &omega in &frequencies {
+                let k = omega * omega / GRAVITY;
+                force.push(Vector2::new(
+                    Complex::new(0.0, 0.0),
+                    Complex::new(0.0, -moment_per_slope * k * beta.sin()),
+                ));
+            }
+        }
+        let excitation = ExcitationCoefficients::new(frequencies, headings, force).unwrap();
+        let grid = WaveGrid::new(8.0, 200).unwrap();
+        let sea = grid.sample(&Jonswap::new(1.0, 4.0, 3.3).unwrap());
+        for crests in [
+            Crests::Long,
+            Crests::Short(CosineSpreading::new(2.0).unwrap()),
+        ] {
+            for heading_deg in [10.0_f64, 45.0, 90.0, 135.0, 170.0] {
+                let heading = heading_deg.to_radians();
+                let total =
+                    |inputs: Vec<f64>| inputs.iter().zip(&sea).map(|(a, b)| a * b).sum::<f64>();
+                let slope = total(
+                    grid.inputs(heading, crests, None, moment_per_slope)
+                        .unwrap(),
+                );
+                let hull = total(
+                    grid.inputs(heading, crests, Some(&excitation), moment_per_slope)
+                        .unwrap(),
+                );
+                assert!(
+                    (hull / slope - 1.0).abs() < 2e-3,
+                    "{crests:?} at {heading_deg}°: {hull} vs {slope}"
+                );
+            }
+        }
     }
 }

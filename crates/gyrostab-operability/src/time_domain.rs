@@ -5,6 +5,7 @@
 use std::sync::Arc;
 
 use gyrostab_sea::{IrregularWave, WaveExcitation};
+use gyrostab_sim::frequency::roll_excitation;
 use gyrostab_sim::{DEFAULT_STEP, RunResult, Sea, Simulation};
 
 use crate::analysis::{Case, CaseValues, Operability, OperabilityResult};
@@ -209,6 +210,15 @@ impl Operability {
     /// refused; [`OperabilityError::InvalidSetting`] for bad settings.
     pub fn check_case(&self, case: &Case, settings: &TimeDomainSettings) -> Result<CaseCheck> {
         settings.check()?;
+        if self.excitation().is_some() && matches!(self.crests(), Crests::Short(_)) {
+            // Each wave of a spread sea meets the hull from its own
+            // direction; the time domain's transfer excitation takes one.
+            return Err(OperabilityError::Unsupported(
+                "time-domain checks of a short-crested sea on a vessel with an excitation \
+                 database (the frequency domain covers it; check long-crested, or with \
+                 the slope model)",
+            ));
+        }
         let heading = self.profile().headings()[case.heading].angle;
         let speed = self.profile().speeds()[case.speed].speed;
         let spectrum = self.spectrum_family().spectrum(
@@ -232,8 +242,25 @@ impl Operability {
             if let Crests::Short(spreading) = self.crests() {
                 builder = builder.spreading(spreading);
             }
-            let record: Arc<dyn WaveExcitation> =
-                Arc::new(builder.build_sampled(0.5 * settings.step)?);
+            let record: Arc<dyn WaveExcitation> = match self.excitation() {
+                None => Arc::new(builder.build_sampled(0.5 * settings.step)?),
+                Some(excitation) => {
+                    // The hull's moment as an equivalent slope, X(ω, μ)/(Δ·GM·r),
+                    // as the simulation layer's transfer excitation has it;
+                    // every component lies below the cut-off, which the
+                    // builder checked against the database.
+                    let moment_per_slope = self.roll_model().wave_moment(1.0);
+                    let response = |c: &gyrostab_sea::WaveComponent| {
+                        roll_excitation(excitation, c.frequency, heading).map_or(
+                            gyrostab_sim::frequency::Complex::new(f64::NAN, f64::NAN),
+                            |moment| moment / moment_per_slope,
+                        )
+                    };
+                    Arc::new(
+                        builder.build_sampled_with_slope_response(0.5 * settings.step, response)?,
+                    )
+                }
+            };
             let mut simulation = Simulation::builder()
                 .roll_model(*self.roll_model())
                 .sea(Sea::Record(record))

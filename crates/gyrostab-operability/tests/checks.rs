@@ -127,3 +127,78 @@ fn operability_never_falls_as_the_gyro_gets_stronger() {
     // And it does rise: the strongest pair does better than none.
     assert!(previous > base.frequency_domain().unwrap().overall.off);
 }
+
+/// The built-in boat with its BEM database: the wave moment from
+/// X₄₄(ω, β), long-crested, against the time domain's transfer excitation
+/// at the same heading over 16 seeds (a sea mild enough for the hull's GZ
+/// to stay linear), and not the slope model's answer.
+#[test]
+fn a_hull_database_drives_both_domains_alike_at_every_heading() {
+    let vessel = vessels::jh750_bem_stand_in();
+    let climate = ScatterDiagram::single_cell(0.03, 2.5, PeriodKind::ZeroCrossing).unwrap();
+    let profile =
+        OperationalProfile::from_degrees(&[(90.0, 1.0), (60.0, 1.0), (150.0, 1.0)], &[(0.0, 1.0)])
+            .unwrap();
+    let build = |slope: bool| {
+        let mut builder = Operability::builder()
+            .vessel(&vessel)
+            .double_gyro(gyros::jh750_stand_in_pair())
+            .climate(climate.clone())
+            .profile(profile.clone())
+            .criterion(criteria::nordforsk_fast_small_craft_roll());
+        if slope {
+            builder = builder.slope_model();
+        }
+        builder.build().unwrap()
+    };
+    let analysis = build(false);
+    assert!(analysis.excitation().is_some());
+    // The database stops at 6 rad/s: so does the default cut-off.
+    assert!((analysis.cutoff() / 6.0 - 1.0).abs() < 1e-5, "{}", analysis.cutoff());
+    let result = analysis.frequency_domain().unwrap();
+    let slope = build(true).frequency_domain().unwrap();
+    let settings = TimeDomainSettings {
+        seeds: 16,
+        duration: 200.0,
+        settle: 30.0,
+        ..Default::default()
+    };
+    for (case, slope_case) in result.cases.iter().zip(&slope.cases) {
+        let check = analysis.check_case(case, &settings).unwrap();
+        let (off, on) = check.roll_difference;
+        println!(
+            "heading {}: σφ off {:.4}° (time {:+.2} %, slope model {:.4}°), on {:.4}° (time {:+.2} %)",
+            case.heading,
+            case.off.roll_std.to_degrees(),
+            100.0 * off,
+            slope_case.off.roll_std.to_degrees(),
+            case.on.roll_std.to_degrees(),
+            100.0 * on
+        );
+        assert!(off.abs() < 0.05 && on.abs() < 0.05, "{off} {on}");
+        assert!((slope_case.off.roll_std / case.off.roll_std - 1.0).abs() > 0.05);
+    }
+    // A short-crested sea on a hull database is the frequency domain's
+    // alone: the time-domain check is refused, saying why.
+    let spread = Operability::builder()
+        .vessel(&vessel)
+        .climate(climate)
+        .profile(profile)
+        .criterion(criteria::nordforsk_fast_small_craft_roll())
+        .spreading(CosineSpreading::new(10.0).unwrap())
+        .build()
+        .unwrap();
+    let cases = spread.frequency_domain().unwrap().cases;
+    let refused = spread.check_case(&cases[0], &settings).unwrap_err();
+    assert!(refused.to_string().contains("short-crested"), "{refused}");
+    // A cut-off above the database is refused, named.
+    let too_high = Operability::builder()
+        .vessel(&vessel)
+        .climate(ScatterDiagram::single_cell(0.5, 3.0, PeriodKind::ZeroCrossing).unwrap())
+        .profile(OperationalProfile::from_degrees(&[(90.0, 1.0)], &[(0.0, 1.0)]).unwrap())
+        .criterion(criteria::nordforsk_fast_small_craft_roll())
+        .cutoff(8.0)
+        .build()
+        .unwrap_err();
+    assert!(too_high.to_string().contains("cutoff"), "{too_high}");
+}

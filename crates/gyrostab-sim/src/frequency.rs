@@ -131,8 +131,7 @@ mod spectral;
 mod tuning;
 
 pub use equivalent::{FrequencyResponse, RollPrediction, predict_in_sea};
-pub(crate) use excitation::roll_excitation;
-pub use excitation::{HullMomentSpectrum, excitation_of, predict_vessel_in_sea};
+pub use excitation::{HullMomentSpectrum, excitation_of, predict_vessel_in_sea, roll_excitation};
 pub use linear::{LinearGyro, LinearisedSystem};
 pub use nalgebra::Complex;
 pub use spectral::{Excitation, Response, ResponseSpectrum, ResponseStatistics};

@@ -22,7 +22,7 @@ const CUTOFF_SLACK: f64 = 1e-6;
 /// # Errors
 /// [`SimError::Hydro`] outside the database's headings or above its
 /// highest frequency.
-pub(crate) fn roll_excitation(
+pub fn roll_excitation(
     excitation: &ExcitationCoefficients,
     omega: f64,
     heading: f64,
