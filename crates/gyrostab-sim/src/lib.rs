@@ -12,6 +12,7 @@ mod monte_carlo;
 mod result;
 mod sea;
 mod simulation;
+mod simulator;
 mod stability;
 
 pub use ensemble::{Ensemble, LANES, Trigonometry};
@@ -29,4 +30,5 @@ pub use sea::{IrregularSea, Sea, SharedSpectrum};
 pub use simulation::{
     Comparison, DEFAULT_STEP, MAX_UNITS, Method, Simulation, SimulationBuilder, WaveExcitationModel,
 };
+pub use simulator::Simulator;
 pub use stability::rk4_largest_stable_step;

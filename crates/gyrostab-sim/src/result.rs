@@ -185,6 +185,43 @@ impl RunResult {
         interval: f64,
         capsize: Option<Capsize>,
     ) -> Self {
+        let metrics = RunMetrics::of(&series, stops, interval, capsize);
+        Self { series, metrics }
+    }
+}
+
+impl RunMetrics {
+    /// The metrics of no run (every figure zero), a placeholder until a
+    /// run computes them.
+    pub(crate) fn none() -> Self {
+        let zero = SignalStatistics {
+            mean: 0.0,
+            standard_deviation: 0.0,
+            rms: 0.0,
+            max_abs: 0.0,
+            significant_amplitude: 0.0,
+        };
+        Self {
+            roll: zero,
+            wave_slope: zero,
+            precession: Vec::new(),
+            max_precession: 0.0,
+            max_total_roll_torque: 0.0,
+            max_total_pitch_torque: 0.0,
+            max_total_yaw_torque: 0.0,
+            max_unit_yaw_torque: 0.0,
+            capsize: None,
+        }
+    }
+
+    /// The metrics of `series`. `stops` holds each unit's β_max (if it has
+    /// stops), `interval` the output spacing.
+    pub(crate) fn of(
+        series: &TimeSeries,
+        stops: &[Option<f64>],
+        interval: f64,
+        capsize: Option<Capsize>,
+    ) -> Self {
         let statistics = |values: &[f64]| {
             SignalStatistics::of(values).unwrap_or(SignalStatistics {
                 mean: 0.0,
@@ -224,7 +261,7 @@ impl RunResult {
                 .iter()
                 .fold(largest, |largest, torque| largest.max(torque.yaw.abs()))
         });
-        let metrics = RunMetrics {
+        RunMetrics {
             roll: statistics(&series.roll),
             wave_slope: statistics(&series.wave_slope),
             max_precession: precession.iter().fold(0.0, |m, p| m.max(p.max_precession)),
@@ -234,8 +271,7 @@ impl RunResult {
             max_total_yaw_torque: max_yaw,
             max_unit_yaw_torque,
             capsize,
-        };
-        Self { series, metrics }
+        }
     }
 }
 

@@ -14,8 +14,9 @@ use crate::frequency::LinearisedSystem;
 use crate::limits::{self, within};
 use crate::metrics::RollReduction;
 use crate::model::{CoupledModel, FoldedPair, Unit, as_passive, foldable_pair, shared_unit};
-use crate::result::{AxisTorque, Capsize, RunResult, TimeSeries, UnitSeries};
+use crate::result::{AxisTorque, Capsize, RunMetrics, RunResult, TimeSeries, UnitSeries};
 use crate::sea::{Record, Sea, TransferExcitation};
+use crate::simulator::Simulator;
 use crate::stability::rk4_largest_stable_step;
 
 /// Most gyro units one simulation takes (the state has 2 + 2n components,
@@ -480,6 +481,35 @@ impl Simulation {
         })
     }
 
+    /// This simulation in another record of its sea, seed `seed` (an
+    /// irregular sea only): the same as [`with_seed`](Self::with_seed), bit
+    /// for bit, but the record is synthesised into the memory of the
+    /// current one, when no clone shares it, and the spectrum's cells are
+    /// not integrated again ([`gyrostab_sea::SampledWave::reseed`]). With
+    /// [`run_in`](Self::run_in), a loop over seeds takes no fresh memory
+    /// after its first run.
+    ///
+    /// # Errors
+    /// [`SimError::NotIrregular`] for any other sea; as
+    /// [`SimulationBuilder::build`] for the record.
+    pub fn reseed(&mut self, seed: u64) -> Result<()> {
+        let sea = self.sea.with_seed(seed)?;
+        if let Record::Table(table) = &mut self.record
+            && let Some(table) = std::sync::Arc::get_mut(table)
+            && table.reseed(seed)?
+        {
+            self.sea = sea;
+            return Ok(());
+        }
+        let fixed_step = match self.method {
+            Method::Rk4 { step } => Some(step),
+            Method::DormandPrince { .. } => None,
+        };
+        self.record = sea.realise(self.duration, fixed_step, self.transfer.as_ref())?;
+        self.sea = sea;
+        Ok(())
+    }
+
     /// The same simulation with other gyro units (checked again).
     pub fn with_units(&self, units: Vec<Unit>) -> Result<Self> {
         if units.len() > MAX_UNITS {
@@ -511,12 +541,36 @@ impl Simulation {
 
     /// Runs with the gyros.
     pub fn run(&self) -> Result<RunResult> {
-        self.run_with(&self.units)
+        let mut simulator = Simulator::new();
+        self.run_in(&mut simulator)?;
+        Ok(simulator.into_result())
     }
 
     /// Runs the vessel alone in the same sea.
     pub fn run_gyros_off(&self) -> Result<RunResult> {
-        self.run_with(&[])
+        let mut simulator = Simulator::new();
+        self.run_gyros_off_in(&mut simulator)?;
+        Ok(simulator.into_result())
+    }
+
+    /// Runs with the gyros, the series written into `simulator`'s memory
+    /// (see [`Simulator`]): the same result as [`run`](Self::run), bit for
+    /// bit, whatever `simulator` ran before.
+    ///
+    /// # Errors
+    /// As [`run`](Self::run).
+    pub fn run_in<'s>(&self, simulator: &'s mut Simulator) -> Result<&'s RunResult> {
+        self.run_with(&self.units, simulator)
+    }
+
+    /// Runs the vessel alone in the same sea, the series written into
+    /// `simulator`'s memory: the same result as
+    /// [`run_gyros_off`](Self::run_gyros_off), bit for bit.
+    ///
+    /// # Errors
+    /// As [`run`](Self::run).
+    pub fn run_gyros_off_in<'s>(&self, simulator: &'s mut Simulator) -> Result<&'s RunResult> {
+        self.run_with(&[], simulator)
     }
 
     /// Runs gyro-off and gyro-on and computes the roll reduction.
@@ -532,15 +586,29 @@ impl Simulation {
         Ok(Comparison { off, on, reduction })
     }
 
-    fn run_with(&self, units: &[Unit]) -> Result<RunResult> {
-        let result = self.integrate_units(units)?;
+    fn run_with<'s>(&self, units: &[Unit], simulator: &'s mut Simulator) -> Result<&'s RunResult> {
+        // Every unit series the simulator holds is lent to the run; those
+        // it does not use are kept aside for the next.
+        let (result, spare_units) = simulator.parts();
+        result.series.units.append(spare_units);
+        let capsize = self.integrate_units(units, &mut result.series)?;
+        spare_units.extend(
+            result
+                .series
+                .units
+                .drain(units.len().min(result.series.units.len())..),
+        );
+        self.finish(&mut result.series);
+        result.metrics = self.metrics(&result.series, units, capsize);
         match result.metrics.first_non_finite() {
             Some(figure) => Err(SimError::NonFiniteResult { figure }),
             None => Ok(result),
         }
     }
 
-    fn integrate_units(&self, units: &[Unit]) -> Result<RunResult> {
+    /// Integrates with `units` into `series` (its memory reused) and
+    /// derives every series but the total torque.
+    fn integrate_units(&self, units: &[Unit], series: &mut TimeSeries) -> Result<Option<Capsize>> {
         match self.method {
             Method::Rk4 { step } => {
                 let rk4 = Rk4::new(step)?;
@@ -551,23 +619,23 @@ impl Simulation {
                 // units without a dynamic call, the table read directly.
                 match (foldable_pair(units), &self.record) {
                     (Some(unit), Record::Table(table)) => {
-                        self.run_folded(&rk4, unit, units, table.as_ref())
+                        self.run_folded(&rk4, unit, table.as_ref(), series)
                     }
                     (Some(unit), Record::Other(record)) => {
-                        self.run_folded(&rk4, unit, units, record.as_ref())
+                        self.run_folded(&rk4, unit, record.as_ref(), series)
                     }
                     (None, record) => match (as_passive(units), record) {
                         (Some(passive), Record::Table(table)) => {
-                            self.run_units(&rk4, &passive, units, table.as_ref())
+                            self.run_units(&rk4, &passive, table.as_ref(), series)
                         }
                         (Some(passive), Record::Other(record)) => {
-                            self.run_units(&rk4, &passive, units, record.as_ref())
+                            self.run_units(&rk4, &passive, record.as_ref(), series)
                         }
                         (None, Record::Table(table)) => {
-                            self.run_units(&rk4, units, units, table.as_ref())
+                            self.run_units(&rk4, units, table.as_ref(), series)
                         }
                         (None, Record::Other(record)) => {
-                            self.run_units(&rk4, units, units, record.as_ref())
+                            self.run_units(&rk4, units, record.as_ref(), series)
                         }
                     },
                 }
@@ -578,7 +646,7 @@ impl Simulation {
                     .atol(atol)
                     .max_steps(limits::MAX_ADAPTIVE_STEPS)
                     .build()?;
-                self.run_units(&solver, units, units, self.record.excitation())
+                self.run_units(&solver, units, self.record.excitation(), series)
             }
         }
     }
@@ -589,9 +657,9 @@ impl Simulation {
         &self,
         integrator: &I,
         units: &[GyroUnit<C>],
-        shared: &[Unit],
         sea: &W,
-    ) -> Result<RunResult>
+        series: &mut TimeSeries,
+    ) -> Result<Option<Capsize>>
     where
         I: Integrator,
         C: PrecessionController,
@@ -605,20 +673,20 @@ impl Simulation {
         macro_rules! dispatch {
             ($($count:literal => $states:literal),*) => {
                 match units.len() {
-                    $($count => self.integrate::<$states, _, _>(integrator, &model, units.len())?,)*
+                    $($count => self.integrate::<$states, _, _>(integrator, &model, units.len(), series)?,)*
                     count => return Err(SimError::TooManyUnits { count, max: MAX_UNITS }),
                 }
             };
         }
         // With a radiation memory, its states follow, padded to the most
         // a model has (`MAX_MEMORY_STATES` = 10).
-        let (mut series, capsize) = if self.roll.memory().is_some() {
+        let capsize = if self.roll.memory().is_some() {
             dispatch!(0 => 12, 1 => 14, 2 => 16, 3 => 18, 4 => 20, 5 => 22, 6 => 24, 7 => 26, 8 => 28)
         } else {
             dispatch!(0 => 2, 1 => 4, 2 => 6, 3 => 8, 4 => 10, 5 => 12, 6 => 14, 7 => 16, 8 => 18)
         };
-        self.derive_series(&mut series, units, sea);
-        Ok(self.finish(series, shared, capsize))
+        self.derive_series(series, units, sea);
+        Ok(capsize)
     }
 
     /// Runs a counter-rotating pair folded into its first unit
@@ -629,9 +697,9 @@ impl Simulation {
         &self,
         rk4: &Rk4,
         unit: GyroUnit<Passive>,
-        shared: &[Unit],
         sea: &W,
-    ) -> Result<RunResult> {
+        series: &mut TimeSeries,
+    ) -> Result<Option<Capsize>> {
         // The memory's states follow the four, exactly as many as it has.
         let memory = self
             .roll
@@ -644,34 +712,37 @@ impl Simulation {
             sea,
             memory,
         };
-        let (mut series, capsize) = match memory.states() {
-            0 => self.integrate::<4, _, _>(rk4, &model, 1)?,
-            2 => self.integrate::<6, _, _>(rk4, &model, 1)?,
-            4 => self.integrate::<8, _, _>(rk4, &model, 1)?,
-            6 => self.integrate::<10, _, _>(rk4, &model, 1)?,
-            8 => self.integrate::<12, _, _>(rk4, &model, 1)?,
-            _ => {
-                self.integrate::<{ 4 + gyrostab_hydro::MAX_MEMORY_STATES }, _, _>(rk4, &model, 1)?
-            }
+        // Both units' series stay allocated: the twin's are filled below.
+        series.units.resize_with(2, UnitSeries::default);
+        let capsize = match memory.states() {
+            0 => self.integrate::<4, _, _>(rk4, &model, 1, series)?,
+            2 => self.integrate::<6, _, _>(rk4, &model, 1, series)?,
+            4 => self.integrate::<8, _, _>(rk4, &model, 1, series)?,
+            6 => self.integrate::<10, _, _>(rk4, &model, 1, series)?,
+            8 => self.integrate::<12, _, _>(rk4, &model, 1, series)?,
+            _ => self.integrate::<{ 4 + gyrostab_hydro::MAX_MEMORY_STATES }, _, _>(
+                rk4, &model, 1, series,
+            )?,
         };
-        self.derive_series(&mut series, std::slice::from_ref(&unit), sea);
-        let first = &series.units[0];
-        let twin = UnitSeries {
-            precession: first.precession.iter().map(|beta| -beta).collect(),
-            precession_rate: first.precession_rate.iter().map(|rate| -rate).collect(),
-            torque: first
-                .torque
-                .iter()
-                .map(|torque| AxisTorque {
-                    roll: torque.roll,
-                    pitch: -torque.pitch,
-                    yaw: -torque.yaw,
-                })
-                .collect(),
-            damper_power: first.damper_power.clone(),
-        };
-        series.units.push(twin);
-        Ok(self.finish(series, shared, capsize))
+        self.derive_series(series, std::slice::from_ref(&unit), sea);
+        let (first, twin) = series.units.split_at_mut(1);
+        let (first, twin) = (&first[0], &mut twin[0]);
+        twin.precession.clear();
+        twin.precession
+            .extend(first.precession.iter().map(|beta| -beta));
+        twin.precession_rate.clear();
+        twin.precession_rate
+            .extend(first.precession_rate.iter().map(|rate| -rate));
+        twin.torque.clear();
+        twin.torque
+            .extend(first.torque.iter().map(|torque| AxisTorque {
+                roll: torque.roll,
+                pitch: -torque.pitch,
+                yaw: -torque.yaw,
+            }));
+        twin.damper_power.clear();
+        twin.damper_power.extend_from_slice(&first.damper_power);
+        Ok(capsize)
     }
 
     /// Integrates `model` and records time, roll, roll rate and the
@@ -681,7 +752,8 @@ impl Simulation {
         integrator: &I,
         model: &M,
         units: usize,
-    ) -> Result<(TimeSeries, Option<Capsize>)>
+        series: &mut TimeSeries,
+    ) -> Result<Option<Capsize>>
     where
         I: Integrator,
         M: OdeSystem<N>,
@@ -692,29 +764,28 @@ impl Simulation {
         y0[0] = self.initial_state[0];
         y0[1] = self.initial_state[1];
         let points = (self.duration / self.output_interval) as usize + 2;
-        let mut series = TimeSeries {
-            time: Vec::with_capacity(points),
-            wave_slope: Vec::new(),
-            wave_moment: Vec::new(),
-            roll: Vec::with_capacity(points),
-            roll_rate: Vec::with_capacity(points),
-            units: (0..units)
-                .map(|_| UnitSeries {
-                    precession: Vec::with_capacity(points),
-                    precession_rate: Vec::with_capacity(points),
-                    torque: Vec::new(),
-                    damper_power: Vec::new(),
-                })
-                .collect(),
-            total_torque: Vec::new(),
-        };
+        // The series' memory is kept from the last run: cleared, never
+        // freed (a unit count that shrinks frees the extra units' series).
+        if series.units.len() < units {
+            series.units.resize_with(units, UnitSeries::default);
+        }
+        for values in [&mut series.time, &mut series.roll, &mut series.roll_rate] {
+            values.clear();
+            values.reserve(points);
+        }
+        for unit_series in series.units.iter_mut().take(units) {
+            unit_series.precession.clear();
+            unit_series.precession.reserve(points);
+            unit_series.precession_rate.clear();
+            unit_series.precession_rate.reserve(points);
+        }
         // Only the states during the run; everything derived from them is
         // computed after it, in plain loops.
         let mut record = |t: f64, y: &SVector<f64, N>| {
             series.time.push(t);
             series.roll.push(y[0]);
             series.roll_rate.push(y[1]);
-            for (index, unit_series) in series.units.iter_mut().enumerate() {
+            for (index, unit_series) in series.units.iter_mut().take(units).enumerate() {
                 unit_series.precession.push(y[2 + 2 * index]);
                 unit_series.precession_rate.push(y[3 + 2 * index]);
             }
@@ -736,7 +807,7 @@ impl Simulation {
             }),
             _ => None,
         };
-        Ok((series, capsize))
+        Ok(capsize)
     }
 
     /// Fills in what follows from the recorded states: the wave slope and
@@ -746,64 +817,71 @@ impl Simulation {
         C: PrecessionController,
         W: WaveExcitation + ?Sized,
     {
-        series.wave_slope = series.time.iter().map(|&t| sea.slope(t)).collect();
-        series.wave_moment = series
+        series.wave_slope.clear();
+        series
             .wave_slope
-            .iter()
-            .map(|&slope| self.roll.wave_moment(slope))
-            .collect();
+            .extend(series.time.iter().map(|&t| sea.slope(t)));
+        series.wave_moment.clear();
+        series.wave_moment.extend(
+            series
+                .wave_slope
+                .iter()
+                .map(|&slope| self.roll.wave_moment(slope)),
+        );
         for (unit, unit_series) in units.iter().zip(&mut series.units) {
-            unit_series.torque = series
-                .time
-                .iter()
-                .zip(&series.roll_rate)
-                .zip(
-                    unit_series
-                        .precession
-                        .iter()
-                        .zip(&unit_series.precession_rate),
-                )
-                .map(|((&t, &roll_rate), (&beta, &beta_rate))| {
-                    let torque = unit.hull_torque(roll_rate, beta, beta_rate, t);
-                    AxisTorque {
-                        roll: torque.roll,
-                        pitch: torque.pitch,
-                        yaw: torque.yaw,
-                    }
-                })
-                .collect();
-            unit_series.damper_power = unit_series
-                .precession_rate
-                .iter()
-                .map(|&rate| unit.damper_power(rate))
-                .collect();
+            unit_series.torque.clear();
+            unit_series.torque.extend(
+                series
+                    .time
+                    .iter()
+                    .zip(&series.roll_rate)
+                    .zip(
+                        unit_series
+                            .precession
+                            .iter()
+                            .zip(&unit_series.precession_rate),
+                    )
+                    .map(|((&t, &roll_rate), (&beta, &beta_rate))| {
+                        let torque = unit.hull_torque(roll_rate, beta, beta_rate, t);
+                        AxisTorque {
+                            roll: torque.roll,
+                            pitch: torque.pitch,
+                            yaw: torque.yaw,
+                        }
+                    }),
+            );
+            unit_series.damper_power.clear();
+            unit_series.damper_power.extend(
+                unit_series
+                    .precession_rate
+                    .iter()
+                    .map(|&rate| unit.damper_power(rate)),
+            );
         }
     }
 
-    /// Sums the units' torques and computes the metrics.
-    fn finish(
-        &self,
-        mut series: TimeSeries,
-        units: &[Unit],
-        capsize: Option<Capsize>,
-    ) -> RunResult {
-        series.total_torque = (0..series.time.len())
-            .map(|k| {
-                let mut total = AxisTorque::default();
-                for unit_series in &series.units {
-                    let torque = unit_series.torque[k];
-                    total.roll += torque.roll;
-                    total.pitch += torque.pitch;
-                    total.yaw += torque.yaw;
-                }
-                total
-            })
-            .collect();
+    /// Sums the units' torques into `series.total_torque`.
+    fn finish(&self, series: &mut TimeSeries) {
+        series.total_torque.clear();
+        series.total_torque.extend((0..series.time.len()).map(|k| {
+            let mut total = AxisTorque::default();
+            for unit_series in &series.units {
+                let torque = unit_series.torque[k];
+                total.roll += torque.roll;
+                total.pitch += torque.pitch;
+                total.yaw += torque.yaw;
+            }
+            total
+        }));
+    }
+
+    /// The metrics of a finished run's `series`.
+    fn metrics(&self, series: &TimeSeries, units: &[Unit], capsize: Option<Capsize>) -> RunMetrics {
         let stops: Vec<Option<f64>> = units
             .iter()
             .map(|unit| unit.end_stops().map(|stops| stops.max_angle()))
             .collect();
-        RunResult::from_series(series, &stops, self.output_interval, capsize)
+        RunMetrics::of(series, &stops, self.output_interval, capsize)
     }
 }
 
