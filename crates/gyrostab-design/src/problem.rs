@@ -6,7 +6,7 @@ use gyrostab_bfo::{Bounds, Problem};
 use gyrostab_gyro::{GyroUnit, Rotor};
 use gyrostab_hydro::{RollModel, Vessel};
 use gyrostab_sim::frequency::FrequencyResponse;
-use gyrostab_sim::{RunResult, Sea, SimError, Simulation, Unit, shared_unit};
+use gyrostab_sim::{Ensemble, RunResult, Sea, SimError, Simulation, Unit, shared_unit};
 
 use crate::assessment::{Assessment, Constraint, RotorProperties, SeaPerformance};
 use crate::envelope::EnvelopeAnalyser;
@@ -631,11 +631,26 @@ impl StabiliserProblem {
         let units = self.units_of(&evaluated, &rotor)?;
         let properties = self.rotor_properties(&rotor, &evaluated, &units)?;
         let mut seas = Vec::with_capacity(self.seas.len());
-        for case in &self.seas {
-            seas.push(match fidelity {
-                Fidelity::TimeDomain => self.time_domain(case, &units)?,
-                Fidelity::FrequencyDomain => self.frequency_domain(case, &units)?,
-            });
+        match fidelity {
+            Fidelity::TimeDomain => {
+                // The design in every sea at once: runs of one model
+                // structure, in lanes (gyrostab_sim::Ensemble), each the
+                // run it is alone to round-off.
+                let simulations = self
+                    .seas
+                    .iter()
+                    .map(|case| self.simulation_for(case, &units))
+                    .collect::<Result<Vec<_>>>()?;
+                let runs = Ensemble::new().run(&simulations);
+                for (case, run) in self.seas.iter().zip(runs) {
+                    seas.push(self.time_domain(case, &run?)?);
+                }
+            }
+            Fidelity::FrequencyDomain => {
+                for case in &self.seas {
+                    seas.push(self.frequency_domain(case, &units)?);
+                }
+            }
         }
         let reduction: f64 = self
             .seas
@@ -754,8 +769,8 @@ impl StabiliserProblem {
         })
     }
 
-    fn time_domain(&self, case: &SeaCase, units: &[Unit]) -> Result<SeaPerformance> {
-        let run = self.simulation_for(case, units)?.run()?;
+    /// The performance in `case`'s sea of the design whose run is `run`.
+    fn time_domain(&self, case: &SeaCase, run: &RunResult) -> Result<SeaPerformance> {
         let metrics = &run.metrics;
         let torque: Vec<f64> = run.series.total_torque.iter().map(|t| t.roll).collect();
         // A run cut short by a capsize has a shorter record than planned.

@@ -1,16 +1,18 @@
 //! `gyrostab sweep`: one scenario's vessel and gyros over WMO sea states,
 //! optionally over rotor speeds and dampings, each point over seeds; all
-//! runs in parallel (rayon), the results in a fixed order and independent
-//! of the thread count, since every run is independent and seeded.
+//! runs in parallel (rayon), four to an ensemble of SIMD lanes where they
+//! share a model structure, the results in a fixed order and independent
+//! of the thread count and of the grouping, since every run is independent
+//! and seeded.
 
-use gyrostab_sim::Spread;
+use gyrostab_sim::{Ensemble, Spread};
 use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::cli::SweepArgs;
 use crate::commands::simulate::{method_label, scenario_name, with_seed};
 use crate::commands::{
-    CommandOutput, add_figure, add_series_csv, compare, file_list, files_note, json_text,
+    CommandOutput, add_figure, add_series_csv, build, file_list, files_note, json_text,
 };
 use crate::config::{Config, ConfigSource, GyroConfig, GyroPreset, SeaConfig, SeaKind};
 use crate::error::{CliError, FieldError};
@@ -38,6 +40,10 @@ fn short_number(value: f64) -> String {
         format!("{value:e}")
     }
 }
+
+/// Runs built and run together, a batch at a time (a multiple of the
+/// ensemble's lanes and of the two cores' work).
+const SWEEP_BATCH: usize = 64;
 
 /// Most CSV a sweep may hold before writing it, bytes (1 GiB).
 pub const MAX_SWEEP_CSV_BYTES: f64 = 1024.0 * 1024.0 * 1024.0;
@@ -350,25 +356,43 @@ pub fn run(args: &SweepArgs) -> Result<CommandOutput, CliError> {
         }
     }
     let bar = progress::bar(jobs.len() as u64, "sweep");
-    let results: Vec<Result<(usize, ScenarioSummary, OutputFiles), CliError>> = jobs
-        .par_iter()
-        .map(|(index, scenario)| {
-            let comparison = compare(scenario, &source).map_err(|error| match error {
-                // Say which point of the sweep a setting failed at.
-                CliError::Input(mut input) => {
-                    input.message = format!("{} (at point `{}`)", input.message, scenario.name);
-                    CliError::Input(input)
+    let at_point = |error: CliError, scenario: &Scenario| match error {
+        // Say which point of the sweep a setting failed at.
+        CliError::Input(mut input) => {
+            input.message = format!("{} (at point `{}`)", input.message, scenario.name);
+            CliError::Input(input)
+        }
+        other => other,
+    };
+    // The runs share a model structure (one vessel and gyro layout, other
+    // seeds, speeds, dampings and seas): four to an ensemble of lanes, each
+    // run's result the one it has alone, to round-off. A batch at a time, so
+    // that only a batch's records and series are held.
+    let mut results: Vec<Result<(usize, ScenarioSummary, OutputFiles), CliError>> =
+        Vec::with_capacity(jobs.len());
+    for batch in jobs.chunks(SWEEP_BATCH) {
+        let simulations = batch
+            .par_iter()
+            .map(|(_, scenario)| {
+                build(scenario, &source).map_err(|error| at_point(error, scenario))
+            })
+            .collect::<Result<Vec<_>, CliError>>()?;
+        let comparisons = Ensemble::new().compare(&simulations);
+        drop(simulations);
+        results.par_extend(batch.par_iter().zip(comparisons).map(
+            |((index, scenario), comparison)| {
+                let comparison = comparison.map_err(|error| {
+                    CliError::run(format!("scenario `{}` failed", scenario.name), error)
+                })?;
+                let mut files = OutputFiles::new();
+                if let Some(directory) = &args.report.csv {
+                    add_series_csv(&mut files, directory, &scenario.name, &comparison)?;
                 }
-                other => other,
-            })?;
-            let mut files = OutputFiles::new();
-            if let Some(directory) = &args.report.csv {
-                add_series_csv(&mut files, directory, &scenario.name, &comparison)?;
-            }
-            bar.inc(1);
-            Ok((*index, ScenarioSummary::new(scenario, &comparison), files))
-        })
-        .collect();
+                bar.inc(1);
+                Ok((*index, ScenarioSummary::new(scenario, &comparison), files))
+            },
+        ));
+    }
     bar.finish_and_clear();
     let mut per_point: Vec<Vec<ScenarioSummary>> = vec![Vec::new(); points.len()];
     let mut files = OutputFiles::new();
