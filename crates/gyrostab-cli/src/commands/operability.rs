@@ -389,6 +389,9 @@ struct Document {
     vessel: String,
     climate: String,
     climate_source: String,
+    /// `"hull_excitation_database"` or `"slope_model"`.
+    wave_moment: &'static str,
+    cutoff_rad_s: f64,
     headings_deg: Vec<f64>,
     speeds_m_s: Vec<f64>,
     criteria: Vec<CriterionReport>,
@@ -587,6 +590,12 @@ fn document(
         vessel,
         climate: climate.name().to_owned(),
         climate_source: climate.source().to_owned(),
+        wave_moment: if analysis.excitation().is_some() {
+            "hull_excitation_database"
+        } else {
+            "slope_model"
+        },
+        cutoff_rad_s: analysis.cutoff(),
         headings_deg: (0..analysis.profile().headings().len())
             .map(|h| heading_deg(analysis, h))
             .collect(),
@@ -697,13 +706,18 @@ fn text_report(
         climate.source()
     ));
     t.push_str(&format!(
-        "spectrum {:?}, {}, slope cut-off {} rad/s; one-DOF roll (heading through encounter frequency and the slope across the hull)\n",
+        "spectrum {:?}, {}, cut-off {:.4} rad/s; one-DOF roll, heading through the encounter frequency and {}\n",
         analysis.spectrum_family(),
         match analysis.crests() {
             Crests::Long => "long-crested".to_owned(),
             Crests::Short(s) => format!("short-crested cos-2s, s = {}", s.exponent()),
         },
-        analysis.cutoff()
+        analysis.cutoff(),
+        if analysis.excitation().is_some() {
+            "the wave moment of the hull's excitation database X44(omega, heading) (zero-speed BEM)"
+        } else {
+            "the wave slope across the hull (slope model)"
+        }
     ));
     t.push_str("criteria:\n");
     for c in analysis.criteria() {
@@ -1112,5 +1126,23 @@ mod tests {
         assert!(text.contains("operability:"), "{text}");
         let csv = cases_csv(&analysis, &result);
         assert_eq!(csv.lines().count(), 1 + result.cases.len());
+    }
+
+    #[test]
+    fn operability_of_the_bem_boat_takes_its_database_and_refuses_a_cut_off_above_it() {
+        let text = "[vessel]\npreset = \"jh750_bem_stand_in\"\n";
+        let (analysis, _) = build(&parse(text).unwrap()).unwrap();
+        assert!(analysis.excitation().is_some());
+        let result = analysis.frequency_domain().unwrap();
+        let report = text_report(&analysis, &result, None, None, "bem");
+        assert!(report.contains("excitation database"), "{report}");
+        let above = "[vessel]\npreset = \"jh750_bem_stand_in\"\n[climate]\ncutoff_rad_s = 8.0\n";
+        let error = build(&parse(above).unwrap()).unwrap_err().to_string();
+        assert!(
+            error.starts_with("profile.toml:")
+                && error.contains("cutoff")
+                && error.contains("database"),
+            "{error}"
+        );
     }
 }
