@@ -1,13 +1,14 @@
 //! One 150 s irregular-sea simulation of the 7.5 m stand-in with its double
 //! gyro (RK4 at 0.01 s, 256 wave components), wave synthesis included,
-//! beside the same coupled equations handed to `ode_solvers`' RK4; and a
+//! beside the same run for a new seed in a simulator that keeps its memory
+//! and the same coupled equations handed to `ode_solvers`' RK4; and a
 //! sweep of 5 sea states × 20 seeds.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use gyrostab::gyro::presets::jh750_stand_in_pair;
 use gyrostab::hydro::presets::jh750_linear_stand_in;
 use gyrostab::sea::{IrregularWave, Jonswap, PiersonMoskowitz};
-use gyrostab::sim::{Sea, Simulation, monte_carlo};
+use gyrostab::sim::{Sea, Simulation, Simulator, monte_carlo};
 use std::hint::black_box;
 
 const DURATION: f64 = 150.0;
@@ -36,6 +37,26 @@ fn single_run(c: &mut Criterion) {
                 .unwrap()
                 .metrics
                 .roll
+        })
+    });
+    // The same run for a new seed in a simulation and a simulator that keep
+    // their memory: the record synthesised into the table of the last one
+    // (the spectrum's cells not integrated again: their energies do not
+    // depend on the seed), the series written into the last run's. The
+    // step check and the spectrum's scan, done once by `build`, are the
+    // only work left out (0.02 ms).
+    group.bench_function("gyrostab_reseed_and_run_in_simulator", |b| {
+        let mut simulation = Simulation::builder()
+            .vessel(&vessel)
+            .double_gyro(jh750_stand_in_pair())
+            .sea(Sea::irregular(spectrum, 7, COMPONENTS, CUTOFF))
+            .duration(DURATION)
+            .build()
+            .unwrap();
+        let mut simulator = Simulator::new();
+        b.iter(|| {
+            simulation.reseed(black_box(7)).unwrap();
+            simulation.run_in(&mut simulator).unwrap().metrics.roll
         })
     });
     // The peer: the same record synthesised the same way, the same roll and
