@@ -105,9 +105,6 @@ pub enum OperabilityError {
         /// Why.
         reason: String,
     },
-    /// A combination the analysis does not model.
-    #[error("not supported: {0}")]
-    Unsupported(&'static str),
     /// From the wave layer.
     #[error(transparent)]
     Sea(#[from] gyrostab_sea::SeaError),

@@ -30,7 +30,10 @@
 //! long-crested and ∫ D(θ) |X₄₄(ω, μ + θ)|² dθ short-crested (the
 //! directions folded onto 0–π by the hull's port–starboard symmetry). For
 //! X₄₄ = Δ·GM·k sin β, the long-wave Froude–Krylov moment, that is the
-//! slope model exactly. The database is a zero-speed one: X₄₄ is taken at
+//! slope model exactly. The time-domain checks take the same E: the
+//! spread record's equivalent slope has modulus √E/(Δ·GM·r), as the
+//! synthesis gives a spread slope the spreading's share of its variance
+//! along the mean direction. The database is a zero-speed one: X₄₄ is taken at
 //! the wave frequency, the response at the encounter frequency, which is
 //! the usual approximation at low Froude numbers.
 
@@ -151,22 +154,44 @@ impl WaveGrid {
                 })
                 .collect());
         };
-        let directions = match crests {
-            Crests::Long => vec![(folded_heading(heading), 1.0)],
-            Crests::Short(spreading) => spreading_directions(&spreading, heading),
-        };
+        let directions = Directions::new(heading, crests);
         let scale = 1.0 / (moment_per_slope * moment_per_slope);
         self.nodes
             .iter()
             .zip(&self.weights)
-            .map(|(&omega, &weight)| {
-                let mut energy = 0.0;
-                for &(beta, share) in &directions {
-                    energy += share * roll_excitation(excitation, omega, beta)?.norm_sqr();
-                }
-                Ok(weight * energy * scale)
-            })
+            .map(|(&omega, &weight)| Ok(weight * directions.energy(excitation, omega)? * scale))
             .collect()
+    }
+}
+
+/// The directions from which a sea meets a ship on one heading, with their
+/// shares of the sea's energy: one long-crested, the cos-2s spreading's
+/// quadrature short-crested.
+#[derive(Debug, Clone)]
+pub(crate) struct Directions {
+    /// `(β folded onto 0–π, share)`, the shares summing to one.
+    directions: Vec<(f64, f64)>,
+}
+
+impl Directions {
+    /// The directions of `crests` about `heading` (rad).
+    pub(crate) fn new(heading: f64, crests: Crests) -> Self {
+        Self {
+            directions: match crests {
+                Crests::Long => vec![(folded_heading(heading), 1.0)],
+                Crests::Short(spreading) => spreading_directions(&spreading, heading),
+            },
+        }
+    }
+
+    /// E(ω, μ) = Σ share |X₄₄(ω, β)|², (N m/m)²: the roll moment's variance
+    /// per unit wave amplitude² over the directions.
+    pub(crate) fn energy(&self, excitation: &ExcitationCoefficients, omega: f64) -> Result<f64> {
+        let mut energy = 0.0;
+        for &(beta, share) in &self.directions {
+            energy += share * roll_excitation(excitation, omega, beta)?.norm_sqr();
+        }
+        Ok(energy)
     }
 }
 

@@ -11,7 +11,7 @@ use gyrostab_sim::{DEFAULT_STEP, RunResult, Sea, Simulation};
 use crate::analysis::{Case, CaseValues, Operability, OperabilityResult};
 use crate::criteria::Quantity;
 use crate::error::{OperabilityError, Result, positive};
-use crate::response::Crests;
+use crate::response::{Crests, Directions};
 
 /// How the time-domain checks run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -210,15 +210,7 @@ impl Operability {
     /// refused; [`OperabilityError::InvalidSetting`] for bad settings.
     pub fn check_case(&self, case: &Case, settings: &TimeDomainSettings) -> Result<CaseCheck> {
         settings.check()?;
-        if self.excitation().is_some() && matches!(self.crests(), Crests::Short(_)) {
-            // Each wave of a spread sea meets the hull from its own
-            // direction; the time domain's transfer excitation takes one.
-            return Err(OperabilityError::Unsupported(
-                "time-domain checks of a short-crested sea on a vessel with an excitation \
-                 database (the frequency domain covers it; check long-crested, or with \
-                 the slope model)",
-            ));
-        }
+
         let heading = self.profile().headings()[case.heading].angle;
         let speed = self.profile().speeds()[case.speed].speed;
         let spectrum = self.spectrum_family().spectrum(
@@ -246,15 +238,26 @@ impl Operability {
                 None => Arc::new(builder.build_sampled(0.5 * settings.step)?),
                 Some(excitation) => {
                     // The hull's moment as an equivalent slope, X(ω, μ)/(Δ·GM·r),
-                    // as the simulation layer's transfer excitation has it;
-                    // every component lies below the cut-off, which the
+                    // as the simulation layer's transfer excitation has it.
+                    // Short-crested, as the synthesis treats a spread slope (the
+                    // mean direction's phase, the spreading's share of the
+                    // variance): the modulus √E(ω, μ) of the frequency domain.
+                    // Every component lies below the cut-off, which the
                     // builder checked against the database.
                     let moment_per_slope = self.roll_model().wave_moment(1.0);
+                    let directions = Directions::new(heading, self.crests());
+                    let nan = gyrostab_sim::frequency::Complex::new(f64::NAN, f64::NAN);
                     let response = |c: &gyrostab_sea::WaveComponent| {
-                        roll_excitation(excitation, c.frequency, heading).map_or(
-                            gyrostab_sim::frequency::Complex::new(f64::NAN, f64::NAN),
-                            |moment| moment / moment_per_slope,
-                        )
+                        let moment = match self.crests() {
+                            Crests::Long => roll_excitation(excitation, c.frequency, heading).ok(),
+                            Crests::Short(_) => directions
+                                .energy(excitation, c.frequency)
+                                .ok()
+                                .map(|energy| {
+                                    gyrostab_sim::frequency::Complex::new(0.0, -energy.sqrt())
+                                }),
+                        };
+                        moment.map_or(nan, |moment| moment / moment_per_slope)
                     };
                     Arc::new(
                         builder.build_sampled_with_slope_response(0.5 * settings.step, response)?,

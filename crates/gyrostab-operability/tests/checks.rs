@@ -131,7 +131,8 @@ fn operability_never_falls_as_the_gyro_gets_stronger() {
 /// The built-in boat with its BEM database: the wave moment from
 /// X₄₄(ω, β), long-crested, against the time domain's transfer excitation
 /// at the same heading over 16 seeds (a sea mild enough for the hull's GZ
-/// to stay linear), and not the slope model's answer.
+/// to stay linear), long- and short-crested, and not the slope model's
+/// answer.
 #[test]
 fn a_hull_database_drives_both_domains_alike_at_every_heading() {
     let vessel = vessels::jh750_bem_stand_in();
@@ -154,7 +155,11 @@ fn a_hull_database_drives_both_domains_alike_at_every_heading() {
     let analysis = build(false);
     assert!(analysis.excitation().is_some());
     // The database stops at 6 rad/s: so does the default cut-off.
-    assert!((analysis.cutoff() / 6.0 - 1.0).abs() < 1e-5, "{}", analysis.cutoff());
+    assert!(
+        (analysis.cutoff() / 6.0 - 1.0).abs() < 1e-5,
+        "{}",
+        analysis.cutoff()
+    );
     let result = analysis.frequency_domain().unwrap();
     let slope = build(true).frequency_domain().unwrap();
     let settings = TimeDomainSettings {
@@ -178,19 +183,30 @@ fn a_hull_database_drives_both_domains_alike_at_every_heading() {
         assert!(off.abs() < 0.05 && on.abs() < 0.05, "{off} {on}");
         assert!((slope_case.off.roll_std / case.off.roll_std - 1.0).abs() > 0.05);
     }
-    // A short-crested sea on a hull database is the frequency domain's
-    // alone: the time-domain check is refused, saying why.
+    // Short-crested on the hull database: the time domain takes the
+    // spreading's share of |X44|² as the synthesis takes a spread slope's.
     let spread = Operability::builder()
         .vessel(&vessel)
+        .double_gyro(gyros::jh750_stand_in_pair())
         .climate(climate)
         .profile(profile)
         .criterion(criteria::nordforsk_fast_small_craft_roll())
-        .spreading(CosineSpreading::new(10.0).unwrap())
+        .spreading(CosineSpreading::new(4.0).unwrap())
         .build()
         .unwrap();
-    let cases = spread.frequency_domain().unwrap().cases;
-    let refused = spread.check_case(&cases[0], &settings).unwrap_err();
-    assert!(refused.to_string().contains("short-crested"), "{refused}");
+    for case in spread.frequency_domain().unwrap().cases {
+        let check = spread.check_case(&case, &settings).unwrap();
+        let (off, on) = check.roll_difference;
+        println!(
+            "short-crested, heading {}: σφ off {:.4}° ({:+.2} %), on {:.4}° ({:+.2} %)",
+            case.heading,
+            case.off.roll_std.to_degrees(),
+            100.0 * off,
+            case.on.roll_std.to_degrees(),
+            100.0 * on
+        );
+        assert!(off.abs() < 0.05 && on.abs() < 0.05, "{off} {on}");
+    }
     // A cut-off above the database is refused, named.
     let too_high = Operability::builder()
         .vessel(&vessel)
