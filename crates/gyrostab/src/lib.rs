@@ -147,5 +147,5 @@ pub mod prelude {
         WaveExcitation, WmoSeaState,
     };
     #[cfg(feature = "sim")]
-    pub use crate::sim::{self, Comparison, Sea, Simulation, monte_carlo};
+    pub use crate::sim::{self, Comparison, Sea, Simulation, Simulator, monte_carlo};
 }
