@@ -180,11 +180,10 @@ fn a_decay_recovers_the_damping_of_the_linearised_system() {
     );
 }
 
-#[test]
-fn the_froude_krylov_transfer_function_is_the_slope_model() {
-    // X(ω, 90°) = −i Δ·GM·k: the slope model's moment, as a transfer
-    // function (r = 1).
-    let boat = presets::jh750_linear_stand_in();
+/// `boat` with the memory above and an excitation database holding the
+/// long-wave Froude–Krylov moment X(ω, 90°) = −i Δ·GM·k: the slope model's
+/// moment (r = 1) as a transfer function.
+fn froude_krylov_vessel(boat: &Vessel) -> Vessel {
     let moment_per_slope = boat.displacement_weight() * boat.metacentric_height();
     let omegas = frequencies();
     let force = omegas
@@ -199,7 +198,15 @@ fn the_froude_krylov_transfer_function_is_the_slope_model() {
         .collect();
     let excitation =
         ExcitationCoefficients::new(omegas, vec![std::f64::consts::FRAC_PI_2], force).unwrap();
-    let vessel = with_hydrodynamics(database(600.0, Some(&memory()), 0.0, Some(excitation)));
+    with_hydrodynamics(database(600.0, Some(&memory()), 0.0, Some(excitation)))
+}
+
+#[test]
+fn the_froude_krylov_transfer_function_is_the_slope_model() {
+    // X(ω, 90°) = −i Δ·GM·k: the slope model's moment, as a transfer
+    // function (r = 1).
+    let boat = presets::jh750_linear_stand_in();
+    let vessel = froude_krylov_vessel(&boat);
     let run = |model: WaveExcitationModel| {
         Simulation::builder()
             .vessel(&vessel)
@@ -384,20 +391,7 @@ fn the_froude_krylov_moment_spectrum_is_the_slope_spectrum() {
     // spectrum |X|² S_ζ is the slope model's (Δ·GM)² k² S_ζ, up to the
     // linear interpolation of k ∝ ω² between database frequencies.
     let boat = presets::jh750_linear_stand_in();
-    let moment_per_slope = boat.displacement_weight() * boat.metacentric_height();
-    let omegas = frequencies();
-    let force = omegas
-        .iter()
-        .map(|&w| {
-            Vector2::new(
-                Complex::new(0.0, 0.0),
-                Complex::new(0.0, -moment_per_slope * w * w / GRAVITY),
-            )
-        })
-        .collect();
-    let excitation =
-        ExcitationCoefficients::new(omegas, vec![std::f64::consts::FRAC_PI_2], force).unwrap();
-    let vessel = with_hydrodynamics(database(600.0, Some(&memory()), 0.0, Some(excitation)));
+    let vessel = froude_krylov_vessel(&boat);
     let sea = Jonswap::new(0.5, 3.0, 3.3).unwrap();
     let pair = jh750_stand_in_pair();
     let predict = |model| predict_vessel_in_sea(&vessel, pair.units(), &sea, 8.0, model).unwrap();
