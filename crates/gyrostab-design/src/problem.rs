@@ -6,7 +6,7 @@ use gyrostab_bfo::{Bounds, Problem};
 use gyrostab_gyro::{GyroUnit, Rotor};
 use gyrostab_hydro::{RollModel, Vessel};
 use gyrostab_sim::frequency::FrequencyResponse;
-use gyrostab_sim::{Ensemble, RunResult, Sea, SimError, Simulation, Unit, shared_unit};
+use gyrostab_sim::{Ensemble, LANES, RunResult, Sea, SimError, Simulation, Unit, shared_unit};
 
 use crate::assessment::{Assessment, Constraint, RotorProperties, SeaPerformance};
 use crate::envelope::EnvelopeAnalyser;
@@ -633,15 +633,26 @@ impl StabiliserProblem {
         let mut seas = Vec::with_capacity(self.seas.len());
         match fidelity {
             Fidelity::TimeDomain => {
-                // The design in every sea at once: runs of one model
-                // structure, in lanes (gyrostab_sim::Ensemble), each the
-                // run it is alone to round-off.
                 let simulations = self
                     .seas
                     .iter()
                     .map(|case| self.simulation_for(case, &units))
                     .collect::<Result<Vec<_>>>()?;
-                let runs = Ensemble::new().run(&simulations);
+                // With at least a full ensemble of seas, the design in every
+                // sea at once, in lanes (gyrostab_sim::Ensemble: each run
+                // the one it is alone, to round-off). With fewer, lanes
+                // would sit empty: the lanes run no faster per run than
+                // the one-run path yet (docs/benchmarks.md), so the seas
+                // run one by one. The choice depends only on the problem,
+                // so a design's figures do not depend on what else runs.
+                let runs: Vec<_> = if simulations.len() >= LANES {
+                    Ensemble::new().run(&simulations)
+                } else {
+                    simulations
+                        .iter()
+                        .map(|simulation| simulation.run())
+                        .collect()
+                };
                 for (case, run) in self.seas.iter().zip(runs) {
                     seas.push(self.time_domain(case, &run?)?);
                 }
