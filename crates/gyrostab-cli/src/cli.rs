@@ -207,6 +207,19 @@ pub struct ReproduceArgs {
     /// Seed of the random wave phases.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// The vessel preset the experiments run on (default `jh750_stand_in`;
+    /// `jh750_bem_stand_in` for the hull's boundary-element
+    /// hydrodynamics, its seas then cut off where its database ends).
+    #[arg(long, value_name = "PRESET", value_parser = vessel_preset)]
+    pub vessel: Option<crate::config::VesselPreset>,
+}
+
+/// A vessel preset by the name the files use (`jh750_bem_stand_in`).
+fn vessel_preset(name: &str) -> Result<crate::config::VesselPreset, String> {
+    use serde::Deserialize;
+    use serde::de::value::{Error, StrDeserializer};
+    crate::config::VesselPreset::deserialize(StrDeserializer::<Error>::new(name))
+        .map_err(|error| error.to_string())
 }
 
 /// `gyrostab simulate`.
@@ -356,6 +369,26 @@ mod tests {
     #[test]
     fn the_command_line_is_consistent() {
         Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn reproduce_takes_a_vessel_preset_by_its_file_name() {
+        let cli = Cli::try_parse_from(["gyrostab", "reproduce", "--vessel", "jh750_bem_stand_in"])
+            .unwrap();
+        let Command::Reproduce(args) = cli.command else {
+            panic!("not reproduce");
+        };
+        assert_eq!(
+            args.vessel,
+            Some(crate::config::VesselPreset::Jh750BemStandIn)
+        );
+        let error = Cli::try_parse_from(["gyrostab", "reproduce", "--vessel", "jh751"])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            error.contains("jh751") && error.contains("jh750_bem_stand_in"),
+            "{error}"
+        );
     }
 
     #[test]

@@ -13,7 +13,7 @@ use crate::commands::simulate::method_label;
 use crate::commands::{
     CommandOutput, add_plots, add_series_csv, build, file_list, files_note, json_text,
 };
-use crate::config::{Config, ConfigSource};
+use crate::config::{Config, ConfigSource, VesselConfig, VesselPreset};
 use crate::error::CliError;
 use crate::output::OutputFiles;
 use crate::paper::{PaperExperiment, SECTION_4, TABLE_1};
@@ -114,15 +114,37 @@ struct ReproduceDocument {
     files: Vec<String>,
 }
 
+/// The highest frequency of the base vessel's excitation database, rad/s.
+fn database_highest_frequency(base: &Scenario) -> Option<f64> {
+    let excitation = base.vessel.hydrodynamics()?.excitation()?;
+    excitation.frequencies().last().copied()
+}
+
 /// The base scenario: the built-in one (the 7.5 m stand-in with its double
 /// gyro at 6000 rpm, 150 s, RK4 at 0.01 s), in a sea set per experiment.
-fn experiments(seed: u64) -> Result<(Scenario, Vec<Experiment>), CliError> {
-    let base = Scenario::from_config("base", &Config::default())?;
-    let SeaSetup::Irregular(base_sea) = base.sea else {
+fn experiments(
+    seed: u64,
+    vessel: Option<VesselPreset>,
+) -> Result<(Scenario, Vec<Experiment>), CliError> {
+    let config = Config {
+        vessel: vessel.map(|preset| VesselConfig {
+            preset: Some(preset),
+            ..VesselConfig::default()
+        }),
+        ..Config::default()
+    };
+    let mut base = Scenario::from_config("base", &config)?;
+    let SeaSetup::Irregular(mut base_sea) = base.sea else {
         return Err(CliError::Run(
             "the built-in scenario lost its irregular sea".to_owned(),
         ));
     };
+    // A hull database knows its excitation up to its highest frequency:
+    // the seas stop there.
+    if let Some(highest) = database_highest_frequency(&base) {
+        base_sea.cutoff = base_sea.cutoff.min(highest);
+        base.sea = SeaSetup::Irregular(base_sea);
+    }
     let natural_period = base.natural_period();
     let sea_error = |error| CliError::run("cannot make the paper's sea", error);
     let mut list = Vec::new();
@@ -189,7 +211,7 @@ fn experiments(seed: u64) -> Result<(Scenario, Vec<Experiment>), CliError> {
 /// # Errors
 /// [`CliError::Run`] if a run or a plot fails.
 pub fn run(args: &ReproduceArgs) -> Result<CommandOutput, CliError> {
-    let (base, experiments) = experiments(args.seed)?;
+    let (base, experiments) = experiments(args.seed, args.vessel)?;
     let source = ConfigSource::built_in();
     let bar = progress::bar(experiments.len() as u64, "reproduce");
     // Each experiment is independent: run them in parallel, keep only the
@@ -395,8 +417,14 @@ fn human_report(
          Table 1: North Atlantic sea states 1 and 2)\n",
     );
     text.push_str(&format!(
-        "  vessel  7.5 m stand-in (assumed particulars: the paper gives none): {:.0} kg, GM {:.3} m, \
+        "  vessel  7.5 m stand-in (assumed particulars: the paper gives none){}: {:.0} kg, GM {:.3} m, \
          natural roll period {:.3} s\n",
+        if base.vessel.hydrodynamics().is_some() {
+            ", with its hull's boundary-element hydrodynamics (radiation memory, wave moment \
+             from the excitation database)"
+        } else {
+            ""
+        },
         base.vessel.displacement_mass(),
         base.vessel.metacentric_height(),
         base.natural_period()
@@ -418,11 +446,16 @@ fn human_report(
     text.push_str(&format!("  gyros   {}\n", base.gyros.label()));
     if let SeaSetup::Irregular(sea) = &base.sea {
         text.push_str(&format!(
-            "  run     {} s, {}, seed {seed}, {} wave components up to {} rad/s\n",
+            "  run     {} s, {}, seed {seed}, {} wave components up to {:.4} rad/s{}\n",
             base.duration,
             method_label(base.method),
             sea.components,
-            sea.cutoff
+            sea.cutoff,
+            if database_highest_frequency(base).is_some() {
+                " (the hull database's highest frequency: the excitation is not known above it)"
+            } else {
+                ""
+            }
         ));
     }
     text.push_str(
@@ -500,6 +533,12 @@ fn human_report(
         ]);
     }
     text.push_str(&table.render());
+    if database_highest_frequency(base).is_some() {
+        text.push_str(
+            "slope max: the equivalent slope M_exc/(Δ·GM) of the hull's excitation database, \
+             not the sea's surface slope (the paper's column is the surface slope)\n",
+        );
+    }
     if reports.iter().any(|r| r.summary.capsized) {
         text.push_str(&format!(
             "capsized: the roll passed the capsize angle ({}°) and the run stopped there; a capsized \
@@ -627,8 +666,28 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_bem_boat_runs_the_same_experiments_cut_off_at_its_database() {
+        let (base, list) = experiments(1, Some(VesselPreset::Jh750BemStandIn)).unwrap();
+        assert_eq!(list.len(), 14);
+        let highest = database_highest_frequency(&base).unwrap();
+        for experiment in &list {
+            let SeaSetup::Irregular(sea) = &experiment.scenario.sea else {
+                panic!("irregular")
+            };
+            assert!(sea.cutoff <= highest, "{}", sea.cutoff);
+        }
+        // The built-in boat has no database, and keeps its 8 rad/s.
+        let (plain, _) = experiments(1, None).unwrap();
+        assert!(database_highest_frequency(&plain).is_none());
+        let SeaSetup::Irregular(sea) = &plain.sea else {
+            panic!("irregular")
+        };
+        assert!((sea.cutoff - 8.0).abs() < 1e-12);
+    }
+
+    #[test]
     fn fourteen_runs_with_the_papers_heights() {
-        let (base, list) = experiments(1).unwrap();
+        let (base, list) = experiments(1, None).unwrap();
         assert_eq!(list.len(), 14);
         assert_eq!(base.gyros.rotor_rpm, Some(6000.0));
         let heights: Vec<f64> = list
