@@ -1,6 +1,8 @@
 //! Figures as PNG and SVG (plotters): stacked panels sharing one x axis,
 //! like the seed paper's Figs. 1–5 (wave slope; roll with the rotors at
-//! 0 rpm; roll at 6000 rpm).
+//! 0 rpm; roll at 6000 rpm); the seakeeping polar plot ([`polar`]) and the
+//! heat map over a scatter diagram ([`heat_map`]). Every kind is drawn
+//! through [`Render`], which makes its PNG and SVG.
 //!
 //! Text is set in an embedded subset of DejaVu Sans (`assets/`, with its
 //! licence) through plotters' `ab_glyph` backend, so the plots build and
@@ -10,6 +12,12 @@ use std::sync::OnceLock;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+
+pub mod heat_map;
+pub mod polar;
+
+pub use heat_map::{HeatMap, HeatPanel};
+pub use polar::{PolarCurve, PolarFigure};
 
 /// The embedded font (a subset of DejaVu Sans 2.37, see
 /// `assets/LICENSE-DejaVu.txt`).
@@ -85,23 +93,7 @@ impl Figure {
     /// # Errors
     /// A message if drawing or encoding fails.
     pub fn to_png(&self) -> Result<Vec<u8>, String> {
-        register_font()?;
-        let (width, height) = (self.width, self.height());
-        let mut pixels = vec![0u8; width as usize * height as usize * 3];
-        {
-            let root = BitMapBackend::with_buffer(&mut pixels, (width, height)).into_drawing_area();
-            self.draw(&root)?;
-        }
-        let mut png_bytes = Vec::new();
-        let mut encoder = png::Encoder::new(&mut png_bytes, width, height);
-        encoder.set_color(png::ColorType::Rgb);
-        encoder.set_depth(png::BitDepth::Eight);
-        let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
-        writer
-            .write_image_data(&pixels)
-            .map_err(|e| e.to_string())?;
-        writer.finish().map_err(|e| e.to_string())?;
-        Ok(png_bytes)
+        Render::to_png(self)
     }
 
     /// The figure as an SVG document.
@@ -109,17 +101,10 @@ impl Figure {
     /// # Errors
     /// A message if drawing fails.
     pub fn to_svg(&self) -> Result<String, String> {
-        register_font()?;
-        let mut svg = String::new();
-        {
-            let root =
-                SVGBackend::with_string(&mut svg, (self.width, self.height())).into_drawing_area();
-            self.draw(&root)?;
-        }
-        Ok(svg)
+        Render::to_svg(self)
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let fail = |error: DrawingAreaErrorKind<DB::ErrorType>| error.to_string();
         root.fill(&WHITE).map_err(fail)?;
         let (title_area, body) = root.split_vertically(TITLE_HEIGHT);
@@ -213,6 +198,67 @@ impl Figure {
                 |(low, high), &(x, _)| (low.min(x), high.max(x)),
             );
         widen(low, high, 0.0)
+    }
+}
+
+impl Render for Figure {
+    fn size(&self) -> (u32, u32) {
+        (self.width, self.height())
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        self.draw_on(root)
+    }
+}
+
+/// A figure that draws itself on any plotters backend, and so becomes a
+/// PNG or an SVG with the embedded font.
+pub trait Render {
+    /// Width and height in pixels.
+    fn size(&self) -> (u32, u32);
+
+    /// Draws the whole figure on `root` (white background included).
+    ///
+    /// # Errors
+    /// A message if drawing fails.
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>;
+
+    /// The figure as a PNG image.
+    ///
+    /// # Errors
+    /// A message if drawing or encoding fails.
+    fn to_png(&self) -> Result<Vec<u8>, String> {
+        register_font()?;
+        let (width, height) = self.size();
+        let mut pixels = vec![0u8; width as usize * height as usize * 3];
+        {
+            let root = BitMapBackend::with_buffer(&mut pixels, (width, height)).into_drawing_area();
+            self.draw(&root)?;
+        }
+        let mut png_bytes = Vec::new();
+        let mut encoder = png::Encoder::new(&mut png_bytes, width, height);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+        writer
+            .write_image_data(&pixels)
+            .map_err(|e| e.to_string())?;
+        writer.finish().map_err(|e| e.to_string())?;
+        Ok(png_bytes)
+    }
+
+    /// The figure as an SVG document.
+    ///
+    /// # Errors
+    /// A message if drawing fails.
+    fn to_svg(&self) -> Result<String, String> {
+        register_font()?;
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, self.size()).into_drawing_area();
+            self.draw(&root)?;
+        }
+        Ok(svg)
     }
 }
 

@@ -80,7 +80,8 @@ pub fn add_plots(
     add_figure(files, directory, &scenario.name, &figure)
 }
 
-/// Adds `NAME.png` and `NAME.svg` of `figure` to `files`.
+/// Adds `NAME.png` and `NAME.svg` of `figure` (any kind of figure: panels,
+/// polar, heat map) to `files`.
 ///
 /// # Errors
 /// [`CliError::Run`] if drawing fails.
@@ -88,7 +89,7 @@ pub fn add_figure(
     files: &mut OutputFiles,
     directory: &Path,
     name: &str,
-    figure: &crate::plot::Figure,
+    figure: &impl crate::plot::Render,
 ) -> Result<(), CliError> {
     let failed = |error: String| CliError::run(format!("cannot draw the plot of `{name}`"), error);
     files.add(

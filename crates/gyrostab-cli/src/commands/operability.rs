@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use gyrostab_operability::{
     Catalogue, Crests, Criterion, Operability, OperabilityError, OperabilityResult,
-    OperationalProfile, Quantity, ScatterDiagram, SpectrumFamily, TimeDomainReport,
+    OperationalProfile, PeriodKind, Quantity, ScatterDiagram, SpectrumFamily, TimeDomainReport,
     TimeDomainSettings, UnitAssumptions, UnitChoice, choose_unit, criteria,
 };
 use gyrostab_sea::CosineSpreading;
@@ -18,7 +18,7 @@ use crate::commands::{CommandOutput, add_figure, file_list, files_note, json_tex
 use crate::config::{GyroPreset, VesselPreset};
 use crate::error::{CliError, FieldError, InputError};
 use crate::output::OutputFiles;
-use crate::plot::{Figure, Line, PALETTE, Panel};
+use crate::plot::{Figure, HeatMap, HeatPanel, Line, PALETTE, Panel, PolarCurve, PolarFigure};
 use crate::source::{InputFile, Source, read_limited};
 
 /// The profile file.
@@ -932,12 +932,20 @@ fn line(label: String, points: Vec<(f64, f64)>, color: usize, markers: bool) -> 
     }
 }
 
-/// Operability against heading, one line per speed, off and on.
-fn heading_figure(analysis: &Operability, result: &OperabilityResult) -> Figure {
-    let mut lines = Vec::new();
+/// Operability per heading as the seakeeping polar: one closed curve per
+/// speed, gyros off dashed, gyros on solid, in the speed's colour.
+fn heading_figure(analysis: &Operability, result: &OperabilityResult) -> PolarFigure {
+    let mut figure = PolarFigure::new(
+        format!(
+            "Operability per heading and speed: {:.1} % gyros off, {:.1} % on",
+            100.0 * result.overall.off,
+            100.0 * result.overall.on
+        ),
+        "operability, % of the time",
+    );
     for s in 0..analysis.profile().speeds().len() {
-        let pick = |on: bool| -> Vec<(f64, f64)> {
-            (0..analysis.profile().headings().len())
+        for on in [false, true] {
+            let points = (0..analysis.profile().headings().len())
                 .map(|h| {
                     let v = result.by_heading_speed[h][s];
                     (
@@ -945,37 +953,20 @@ fn heading_figure(analysis: &Operability, result: &OperabilityResult) -> Figure 
                         100.0 * if on { v.on } else { v.off },
                     )
                 })
-                .collect()
-        };
-        lines.push(line(
-            format!("{:.1} m/s off", speed(analysis, s)),
-            pick(false),
-            s,
-            true,
-        ));
-        lines.push(line(
-            format!("{:.1} m/s on", speed(analysis, s)),
-            pick(true),
-            s,
-            false,
-        ));
+                .collect();
+            figure.curves.push(PolarCurve {
+                label: format!(
+                    "{:.1} m/s gyros {}",
+                    speed(analysis, s),
+                    if on { "on" } else { "off" }
+                ),
+                points,
+                color: PALETTE[s % PALETTE.len()],
+                dashed: !on,
+            });
+        }
     }
-    Figure {
-        title: format!(
-            "Operability per heading: {:.1} % gyros off, {:.1} % on",
-            100.0 * result.overall.off,
-            100.0 * result.overall.on
-        ),
-        x_label: "heading relative to the waves, deg (0 following, 90 beam, 180 head)".into(),
-        panels: vec![Panel {
-            y_label: "operability, %".into(),
-            lines,
-            guides: vec![],
-            y_range: Some((0.0, 100.0)),
-        }],
-        width: 900,
-        panel_height: 420,
-    }
+    figure
 }
 
 /// Limiting Hs against period at the first speed, one line per heading.
@@ -1013,61 +1004,92 @@ fn limit_figure(analysis: &Operability, result: &OperabilityResult) -> Figure {
             "Limiting significant wave height at {:.1} m/s (capped at 20 m)",
             speed(analysis, 0)
         ),
-        x_label: format!("{}, s", analysis.climate().period_kind().symbol()),
+        x_label: period_axis(analysis.climate().period_kind()),
         panels,
         width: 900,
         panel_height: 320,
     }
 }
 
-/// Profile-weighted RMS roll of each cell against its Hs, one line per
-/// period column: the scatter diagram's roll as lines (the plot module
-/// draws lines and markers, not colour maps).
-fn climate_figure(analysis: &Operability, result: &OperabilityResult) -> Figure {
+/// The axis label of a scatter diagram's periods: "Tp, s", "Tz, s", "T1, s".
+fn period_axis(kind: PeriodKind) -> String {
+    let symbol = kind.symbol();
+    let mut letters = symbol.chars();
+    match letters.next() {
+        Some(first) => format!("{}{}, s", first.to_ascii_uppercase(), letters.as_str()),
+        None => "period, s".into(),
+    }
+}
+
+/// A bin centre as a short label: 0.875 → "0.88", 5.5 → "5.5", 3 → "3".
+fn bin_label(value: f64) -> String {
+    let text = format!("{value:.2}");
+    text.trim_end_matches('0').trim_end_matches('.').to_owned()
+}
+
+/// The RMS roll limit a cell's roll is held to, deg: the tightest RMS roll
+/// criterion, or a significant amplitude's limit over 2 (2 σ_φ, see
+/// [`Quantity::RollSignificantAmplitude`]); `None` without a roll criterion.
+fn roll_rms_limit_deg(analysis: &Operability) -> Option<f64> {
+    analysis
+        .criteria()
+        .iter()
+        .filter_map(|c| match c.quantity {
+            Quantity::RollRms => Some(c.limit),
+            Quantity::RollSignificantAmplitude => Some(0.5 * c.limit),
+            _ => None,
+        })
+        .map(f64::to_degrees)
+        .reduce(f64::min)
+}
+
+/// Profile-weighted RMS roll of each cell of the scatter diagram as a heat
+/// map (Hs rows × period columns), gyros off and on side by side; cells
+/// over the roll limit outlined, cells the diagram does not hold blank.
+fn climate_figure(analysis: &Operability, result: &OperabilityResult) -> HeatMap {
+    let climate = analysis.climate();
+    let limit = roll_rms_limit_deg(analysis);
     let mut panels = Vec::new();
     for on in [false, true] {
-        let mut lines = Vec::new();
-        for (column, &period) in analysis.climate().periods().iter().enumerate() {
-            let mut points: Vec<(f64, f64)> = Vec::new();
-            for cell in analysis.climate().cells().filter(|c| c.column == column) {
-                let mut variance = 0.0;
-                let mut weight = 0.0;
-                for c in result.cases.iter().filter(|c| c.cell == cell) {
-                    let share = analysis.profile().share(c.heading, c.speed);
-                    let s = if on { c.on.roll_std } else { c.off.roll_std };
-                    variance += share * s * s;
-                    weight += share;
-                }
-                points.push((cell.hs, (variance / weight).sqrt().to_degrees()));
+        let mut values = vec![vec![None; climate.periods().len()]; climate.heights().len()];
+        let mut marked = vec![vec![false; climate.periods().len()]; climate.heights().len()];
+        for cell in climate.cells() {
+            let mut variance = 0.0;
+            let mut weight = 0.0;
+            for c in result.cases.iter().filter(|c| c.cell == cell) {
+                let share = analysis.profile().share(c.heading, c.speed);
+                let s = if on { c.on.roll_std } else { c.off.roll_std };
+                variance += share * s * s;
+                weight += share;
             }
-            points.sort_by(|a, b| a.0.total_cmp(&b.0));
-            if !points.is_empty() {
-                lines.push(line(
-                    format!("{} {period} s", analysis.climate().period_kind().symbol()),
-                    points,
-                    column,
-                    true,
-                ));
+            if weight > 0.0 {
+                let rms_deg = (variance / weight).sqrt().to_degrees();
+                values[cell.row][cell.column] = Some(rms_deg);
+                marked[cell.row][cell.column] = limit.is_some_and(|limit| rms_deg > limit);
             }
         }
-        panels.push(Panel {
-            y_label: format!("RMS roll gyros {}, deg", if on { "on" } else { "off" }),
-            lines,
-            guides: analysis
-                .criteria()
-                .iter()
-                .filter(|c| c.quantity == Quantity::RollRms)
-                .map(|c| c.limit.to_degrees())
-                .collect(),
-            y_range: None,
+        panels.push(HeatPanel {
+            caption: format!("gyros {}", if on { "on" } else { "off" }),
+            values,
+            marked,
         });
     }
-    Figure {
-        title: "RMS roll over the climate's cells (weighted over the profile)".into(),
-        x_label: "Hs, m".into(),
+    let map = HeatMap::new(
+        "RMS roll over the scatter diagram (weighted over the profile's headings and speeds)",
+        climate.heights().iter().map(|&hs| bin_label(hs)).collect(),
+        climate.periods().iter().map(|&t| bin_label(t)).collect(),
+    );
+    HeatMap {
+        row_label: "Hs, m".into(),
+        column_label: period_axis(climate.period_kind()),
         panels,
-        width: 900,
-        panel_height: 320,
+        scale_label: "RMS roll, deg".into(),
+        mark_note: match limit {
+            Some(limit) => format!("outlined: RMS roll above the {limit:.1}° limit"),
+            None => "no roll criterion: no cell outlined".into(),
+        },
+        show_values: climate.periods().len() <= 12,
+        ..map
     }
 }
 
@@ -1077,6 +1099,44 @@ mod tests {
 
     fn parse(text: &str) -> Result<Source<OperabilityConfig>, InputError> {
         Source::parse(Some(Path::new("profile.toml")), text.to_owned())
+    }
+
+    #[test]
+    fn operability_figure_labels_are_short_and_capitalised() {
+        assert_eq!(bin_label(0.875), "0.88");
+        assert_eq!(bin_label(5.5), "5.5");
+        assert_eq!(bin_label(3.0), "3");
+        assert_eq!(bin_label(10.0), "10");
+        assert_eq!(period_axis(PeriodKind::Peak), "Tp, s");
+        assert_eq!(period_axis(PeriodKind::ZeroCrossing), "Tz, s");
+    }
+
+    #[test]
+    fn operability_figures_of_the_built_in_case_show_every_cell_and_speed() {
+        let (analysis, _) = build(&built_in().unwrap()).unwrap();
+        let result = analysis.frequency_domain().unwrap();
+        let polar = heading_figure(&analysis, &result);
+        assert_eq!(polar.curves.len(), 2 * analysis.profile().speeds().len());
+        let svg = polar.to_svg().unwrap();
+        assert!(svg.contains("2.5 m/s gyros on") && svg.contains("90° beam"));
+        let map = climate_figure(&analysis, &result);
+        let filled: usize = map.panels[0].values.iter().flatten().flatten().count();
+        assert_eq!(filled, analysis.climate().cells().count());
+        // The 4° RMS criterion: a cell is outlined exactly when its
+        // profile-averaged roll is above it, and the gyros outline fewer.
+        let limit = roll_rms_limit_deg(&analysis).unwrap();
+        assert!((limit - 4.0).abs() < 1e-9, "{limit}");
+        for panel in &map.panels {
+            for (values, marks) in panel.values.iter().zip(&panel.marked) {
+                for (value, &marked) in values.iter().zip(marks) {
+                    assert_eq!(marked, value.is_some_and(|v| v > limit));
+                }
+            }
+        }
+        let count = |p: &HeatPanel| p.marked.iter().flatten().filter(|&&m| m).count();
+        assert!(count(&map.panels[1]) < count(&map.panels[0]));
+        let svg = map.to_svg().unwrap();
+        assert!(svg.contains("gyros off") && svg.contains("Tp, s") && svg.contains("4.0°"));
     }
 
     #[test]
