@@ -933,7 +933,9 @@ fn line(label: String, points: Vec<(f64, f64)>, color: usize, markers: bool) -> 
 }
 
 /// Operability per heading as the seakeeping polar: one closed curve per
-/// speed, gyros off dashed, gyros on solid, in the speed's colour.
+/// speed, gyros off dashed, gyros on solid, in the speed's colour; the
+/// first speed widest, so that speeds with the same operability (common:
+/// the values step with the climate's cells) all show.
 fn heading_figure(analysis: &Operability, result: &OperabilityResult) -> PolarFigure {
     let mut figure = PolarFigure::new(
         format!(
@@ -943,7 +945,8 @@ fn heading_figure(analysis: &Operability, result: &OperabilityResult) -> PolarFi
         ),
         "operability, % of the time",
     );
-    for s in 0..analysis.profile().speeds().len() {
+    let speeds = analysis.profile().speeds().len();
+    for s in 0..speeds {
         for on in [false, true] {
             let points = (0..analysis.profile().headings().len())
                 .map(|h| {
@@ -963,6 +966,7 @@ fn heading_figure(analysis: &Operability, result: &OperabilityResult) -> PolarFi
                 points,
                 color: PALETTE[s % PALETTE.len()],
                 dashed: !on,
+                stroke: 2 + 2 * (speeds - 1 - s).min(3) as u32,
             });
         }
     }
@@ -1085,7 +1089,10 @@ fn climate_figure(analysis: &Operability, result: &OperabilityResult) -> HeatMap
         panels,
         scale_label: "RMS roll, deg".into(),
         mark_note: match limit {
-            Some(limit) => format!("outlined: RMS roll above the {limit:.1}° limit"),
+            Some(limit) => format!(
+                "outlined: the profile-weighted RMS roll above the {limit:.1}° limit \
+                 (a cell inside it may still fail at some headings)"
+            ),
             None => "no roll criterion: no cell outlined".into(),
         },
         show_values: climate.periods().len() <= 12,

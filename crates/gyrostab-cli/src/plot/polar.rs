@@ -23,6 +23,9 @@ pub struct PolarCurve {
     pub color: RGBColor,
     /// Drawn dashed and lighter (e.g. the gyros off) instead of solid.
     pub dashed: bool,
+    /// Line width in pixels: a curve drawn wider under a narrower one still
+    /// shows where the two coincide.
+    pub stroke: u32,
 }
 
 /// A polar figure: curves of a value against heading, radius from 0 to
@@ -36,6 +39,7 @@ pub struct PolarCurve {
 ///     points: vec![(0.0, value), (90.0, value / 2.0), (180.0, value)],
 ///     color: PALETTE[0],
 ///     dashed,
+///     stroke: 2,
 /// };
 /// let figure = PolarFigure {
 ///     curves: vec![curve(true, 30.0), curve(false, 80.0)],
@@ -267,12 +271,15 @@ impl Render for PolarFigure {
                         outline,
                         7,
                         5,
-                        curve.color.mix(0.6).stroke_width(2),
+                        curve.color.mix(0.6).stroke_width(curve.stroke),
                     ))
                     .map_err(fail)?;
             } else {
                 chart
-                    .draw_series(LineSeries::new(outline, curve.color.stroke_width(2)))
+                    .draw_series(LineSeries::new(
+                        outline,
+                        curve.color.stroke_width(curve.stroke),
+                    ))
                     .map_err(fail)?;
             }
         }
@@ -287,7 +294,7 @@ impl Render for PolarFigure {
                     legend_area
                         .draw(&PathElement::new(
                             vec![(x, y), (x + 7, y)],
-                            curve.color.mix(0.6).stroke_width(2),
+                            curve.color.mix(0.6).stroke_width(curve.stroke),
                         ))
                         .map_err(fail)?;
                 }
@@ -295,7 +302,7 @@ impl Render for PolarFigure {
                 legend_area
                     .draw(&PathElement::new(
                         vec![(10, y), (40, y)],
-                        curve.color.stroke_width(2),
+                        curve.color.stroke_width(curve.stroke),
                     ))
                     .map_err(fail)?;
             }
@@ -389,12 +396,14 @@ mod tests {
                     points: vec![(0.0, 10.0), (90.0, 0.0), (180.0, 7.0)],
                     color: PALETTE[1],
                     dashed: true,
+                    stroke: 2,
                 },
                 PolarCurve {
                     label: "2.5 m/s on".into(),
                     points: vec![(0.0, 99.0), (90.0, 7.0), (180.0, 58.0)],
                     color: PALETTE[1],
                     dashed: false,
+                    stroke: 2,
                 },
             ],
             ..PolarFigure::new("Operability per heading", "operability, %")
@@ -427,6 +436,7 @@ mod tests {
             points: vec![(0.0, 1.0), (270.0, 2.0)],
             color: PALETTE[0],
             dashed: false,
+            stroke: 2,
         });
         assert!(!figure.mirrored());
         assert_close(figure.radius(150.0), 1.0);
