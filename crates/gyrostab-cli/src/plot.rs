@@ -30,13 +30,20 @@ const FAMILY: &str = "sans-serif";
 /// k-th is plenty for a figure a few inches wide, and keeps the SVG small.
 pub const MAX_POINTS_PER_LINE: usize = 3000;
 
-/// Colours of the lines, in order.
-pub const PALETTE: [RGBColor; 5] = [
+/// Colours of the lines, in order: ten, so that the seven headings of an
+/// operability profile (following to head seas every 30°) each get their
+/// own.
+pub const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
 ];
 
 /// One line of a panel.
