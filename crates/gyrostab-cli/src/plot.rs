@@ -89,6 +89,25 @@ pub struct Figure {
 
 const TITLE_HEIGHT: u32 = 40;
 
+/// Clears `root` to white, writes `title` across its top [`TITLE_HEIGHT`]
+/// pixels, and returns the area below: every figure's frame.
+pub(crate) fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> Result<DrawingArea<DB, Shift>, String> {
+    let fail = |error: DrawingAreaErrorKind<DB::ErrorType>| error.to_string();
+    root.fill(&WHITE).map_err(fail)?;
+    let (title_area, body) = root.split_vertically(TITLE_HEIGHT);
+    title_area
+        .draw(&Text::new(
+            title.to_owned(),
+            (12, 10),
+            (FAMILY, 16).into_font().color(&BLACK),
+        ))
+        .map_err(fail)?;
+    Ok(body)
+}
+
 impl Figure {
     /// Total height in pixels.
     pub fn height(&self) -> u32 {
@@ -113,15 +132,7 @@ impl Figure {
 
     fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let fail = |error: DrawingAreaErrorKind<DB::ErrorType>| error.to_string();
-        root.fill(&WHITE).map_err(fail)?;
-        let (title_area, body) = root.split_vertically(TITLE_HEIGHT);
-        title_area
-            .draw(&Text::new(
-                self.title.clone(),
-                (12, 10),
-                (FAMILY, 16).into_font().color(&BLACK),
-            ))
-            .map_err(fail)?;
+        let body = titled(root, &self.title)?;
         let x_range = self.x_range();
         let areas = body.split_evenly((self.panels.len().max(1), 1));
         for (area, panel) in areas.iter().zip(&self.panels) {

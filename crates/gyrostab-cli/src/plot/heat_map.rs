@@ -155,15 +155,7 @@ impl Render for HeatMap {
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let fail = |error: DrawingAreaErrorKind<DB::ErrorType>| error.to_string();
-        root.fill(&WHITE).map_err(fail)?;
-        let (title_area, rest) = root.split_vertically(TITLE_HEIGHT);
-        title_area
-            .draw(&Text::new(
-                self.title.clone(),
-                (12, 10),
-                (FAMILY, 16).into_font().color(&BLACK),
-            ))
-            .map_err(fail)?;
+        let rest = super::titled(root, &self.title)?;
         let (body, note_area) =
             rest.split_vertically(self.height.saturating_sub(TITLE_HEIGHT + NOTE_HEIGHT));
         let (panels_area, scale_area) =

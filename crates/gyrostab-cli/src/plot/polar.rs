@@ -191,15 +191,7 @@ impl Render for PolarFigure {
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let fail = |error: DrawingAreaErrorKind<DB::ErrorType>| error.to_string();
-        root.fill(&WHITE).map_err(fail)?;
-        let (title_area, body) = root.split_vertically(TITLE_HEIGHT);
-        title_area
-            .draw(&Text::new(
-                self.title.clone(),
-                (12, 10),
-                (FAMILY, 16).into_font().color(&BLACK),
-            ))
-            .map_err(fail)?;
+        let body = super::titled(root, &self.title)?;
         let (plot_area, legend_area) =
             body.split_horizontally(self.width.saturating_sub(LEGEND_WIDTH));
         let mirrored = self.mirrored();
