@@ -44,7 +44,7 @@ pub struct OperabilityBuilder {
 impl OperabilityBuilder {
     /// The vessel: its roll model, and its excitation database when it has
     /// one (the wave moment then comes from X₄₄(ω, β), see
-    /// [`crate::response`]; [`OperabilityBuilder::slope_model`] keeps the
+    /// [`WaveGrid::inputs`](crate::WaveGrid::inputs); [`OperabilityBuilder::slope_model`] keeps the
     /// slope model).
     pub fn vessel(mut self, vessel: &Vessel) -> Self {
         self.roll = Some(vessel.roll_model());

@@ -130,7 +130,11 @@ impl WaveGrid {
     /// The wave input at each node for a ship on `heading` (rad), in
     /// equivalent slope² per unit elevation density times the quadrature
     /// weight: share (ω²/g)² by the slope model, E(ω, μ)/(Δ·GM·r)² from
-    /// `excitation` (the module's model); `moment_per_slope` is Δ·GM·r.
+    /// `excitation`, with E = |X₄₄(ω, μ)|² long-crested and
+    /// ∫ D(θ) |X₄₄(ω, μ + θ)|² dθ short-crested (directions folded onto 0–π
+    /// by the hull's port–starboard symmetry; X₄₄ at the wave frequency, a
+    /// zero-speed database's usual low-Froude-number use);
+    /// `moment_per_slope` is Δ·GM·r.
     ///
     /// # Errors
     /// [`OperabilityError::Sim`] if the database cannot be interpolated at
