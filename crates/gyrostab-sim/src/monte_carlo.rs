@@ -5,14 +5,9 @@
 //! so the result does not depend on how many threads ran it (with the
 //! `rayon` feature the seeds run in parallel).
 
-use crate::ensemble::Ensemble;
 use crate::error::{Result, SimError};
 use crate::metrics::Spread;
 use crate::simulation::{Comparison, Simulation};
-
-/// Seeds run together, a batch at a time (a multiple of the ensemble's
-/// lanes).
-const MONTE_CARLO_BATCH: usize = 32;
 
 /// The figures of one seed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -107,25 +102,18 @@ pub fn monte_carlo(
             expected: "at least one seed",
         });
     }
-    // The seeds share the model: four to an ensemble of lanes
-    // (crate::ensemble), a batch at a time so that only a batch's records
-    // and series are held. A lane's result does not depend on its batch.
-    let ensemble = Ensemble::new();
-    let mut outcomes = Vec::with_capacity(seeds.len());
-    for batch in seeds.chunks(MONTE_CARLO_BATCH) {
-        let with_seed = |seed: &u64| simulation.with_seed(*seed);
-        #[cfg(feature = "rayon")]
-        let simulations: Result<Vec<Simulation>> = {
-            use rayon::prelude::*;
-            batch.par_iter().map(with_seed).collect()
-        };
-        #[cfg(not(feature = "rayon"))]
-        let simulations: Result<Vec<Simulation>> = batch.iter().map(with_seed).collect();
-        let comparisons = ensemble.compare(&simulations?);
-        for (seed, comparison) in batch.iter().zip(comparisons) {
-            outcomes.push(SeedOutcome::of(*seed, &comparison?));
-        }
-    }
+    let run = |seed: &u64| -> Result<SeedOutcome> {
+        let comparison = simulation.with_seed(*seed)?.compare()?;
+        Ok(SeedOutcome::of(*seed, &comparison))
+    };
+    #[cfg(feature = "rayon")]
+    let outcomes: Result<Vec<SeedOutcome>> = {
+        use rayon::prelude::*;
+        seeds.par_iter().map(run).collect()
+    };
+    #[cfg(not(feature = "rayon"))]
+    let outcomes: Result<Vec<SeedOutcome>> = seeds.iter().map(run).collect();
+    let outcomes = outcomes?;
     let spread = |value: fn(&SeedOutcome) -> f64| {
         let values: Vec<f64> = outcomes.iter().map(value).collect();
         // Every value is a finite metric of a finished run, and there is at

@@ -38,18 +38,9 @@ fn summary_is_the_seeds_run_one_by_one() {
         .collect();
     let seeds: Vec<u64> = summary.seeds.iter().map(|s| s.seed).collect();
     assert_eq!(seeds, (10..16).collect::<Vec<_>>());
-    // The seeds run in lanes of an ensemble, whose cos β is a vector
-    // polynomial: the same figures to round-off.
     let from_summary: Vec<f64> = summary.seeds.iter().map(|s| s.reduction_std).collect();
-    for (lane, alone) in from_summary.iter().zip(&reductions) {
-        assert!((lane - alone).abs() <= 1e-9 * alone.abs(), "{lane} {alone}");
-    }
-    let spread = Spread::of(&reductions).unwrap();
-    assert!((summary.reduction_std.mean - spread.mean).abs() <= 1e-9 * spread.mean.abs());
-    assert!(
-        (summary.reduction_std.standard_deviation - spread.standard_deviation).abs()
-            <= 1e-6 * spread.standard_deviation
-    );
+    assert_eq!(from_summary, reductions);
+    assert_eq!(summary.reduction_std, Spread::of(&reductions).unwrap());
     // Different seeds give different records.
     assert!(summary.reduction_std.standard_deviation > 0.0);
 }
