@@ -5,6 +5,7 @@
 use gyrostab_gyro::{DoubleGyro, GyroUnit};
 use gyrostab_hydro::{ExcitationCoefficients, RollModel, Vessel};
 use gyrostab_sea::{CosineSpreading, GRAVITY};
+use gyrostab_sim::frequency::CUTOFF_SLACK;
 use gyrostab_sim::frequency::LinearisedSystem;
 
 use crate::climate::{Cell, ScatterDiagram, SpectrumFamily};
@@ -212,10 +213,6 @@ impl OperabilityBuilder {
         })
     }
 }
-
-/// How far (relative) a cut-off may pass a database's highest frequency:
-/// the rounding of a period written to seven digits.
-const CUTOFF_SLACK: f64 = 1e-6;
 
 /// The cut-off for a vessel with an excitation database: the one given, at
 /// most the database's highest frequency, or by default the lower of that

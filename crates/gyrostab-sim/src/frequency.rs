@@ -131,7 +131,9 @@ mod spectral;
 mod tuning;
 
 pub use equivalent::{FrequencyResponse, RollPrediction, predict_in_sea};
-pub use excitation::{HullMomentSpectrum, excitation_of, predict_vessel_in_sea, roll_excitation};
+pub use excitation::{
+    CUTOFF_SLACK, HullMomentSpectrum, excitation_of, predict_vessel_in_sea, roll_excitation,
+};
 pub use linear::{LinearGyro, LinearisedSystem};
 pub use nalgebra::Complex;
 pub use spectral::{Excitation, Response, ResponseSpectrum, ResponseStatistics};

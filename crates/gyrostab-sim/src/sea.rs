@@ -1,6 +1,7 @@
 //! The sea a simulation runs in: what the user describes, and the record the
 //! integrator reads.
 
+use crate::frequency::CUTOFF_SLACK;
 use std::sync::Arc;
 
 use gyrostab_hydro::Hydrodynamics;
@@ -181,10 +182,6 @@ fn check_summation(sea: &IrregularSea, duration: f64) -> Result<()> {
     }
     Ok(())
 }
-
-/// How far (relative) a cut-off may pass the database's highest frequency:
-/// the rounding of a period written to seven digits.
-const CUTOFF_SLACK: f64 = 1e-6;
 
 /// The wave excitation moment from a hull's transfer function, carried by
 /// the record as an equivalent slope: M_exc/(Δ·GM·r), so that the roll

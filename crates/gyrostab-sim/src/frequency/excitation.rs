@@ -8,9 +8,9 @@ use nalgebra::Complex;
 
 use crate::error::{Result, SimError};
 
-/// How far (relative) a cut-off may pass the database's highest frequency:
-/// the rounding of a period written to seven digits.
-const CUTOFF_SLACK: f64 = 1e-6;
+/// How far (relative) a cut-off may pass a hydrodynamic database's highest
+/// frequency: the rounding of a period written to seven digits.
+pub const CUTOFF_SLACK: f64 = 1e-6;
 
 /// The roll moment per metre of wave amplitude (N m/m, e^{iωt}) at wave
 /// frequency `omega` and WAMIT heading `heading` (rad): the database's,
