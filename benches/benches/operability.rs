@@ -1,14 +1,17 @@
 //! Operability: the frequency-domain analysis of a scatter diagram the size
 //! of the IACS Rec. 34 North Atlantic table (17 heights × 16 zero-crossing
-//! periods, every cell occupied that is not too steep to exist) × 7 headings × 3 speeds, gyros off and on,
-//! for the 7.5 m stand-in with its double gyro; beside it the peer, the
-//! simulation layer's adaptive quadrature of the response spectrum
-//! (`predict_in_sea`, beam seas at rest only), on the same cells at one
-//! heading and speed. And the time-domain check of one boundary case: 16
-//! seeds of 600 s, gyros off and on, on the rayon pool.
+//! periods, every cell occupied that is not too steep to exist) × 7
+//! headings × 3 speeds, gyros off and on, for the 7.5 m stand-in with its
+//! double gyro, its wave moment by the slope model and (the BEM stand-in)
+//! from its hull database; beside them the peer, the simulation layer's
+//! adaptive quadrature of the response spectrum (`predict_in_sea`, beam
+//! seas at rest only), on the same cells at one heading and speed. And the
+//! time-domain check of one boundary case: 16 seeds of 600 s, gyros off and
+//! on, on the rayon pool.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use gyrostab::gyro::presets as gyros;
+use gyrostab::hydro::Vessel;
 use gyrostab::hydro::presets as vessels;
 use gyrostab::operability::{
     Operability, OperationalProfile, PeriodKind, ScatterDiagram, TimeDomainSettings, criteria,
@@ -51,9 +54,12 @@ fn iacs_sized_table() -> ScatterDiagram {
     .unwrap()
 }
 
-fn analysis() -> Operability {
+/// The analysis of the bench's table for `vessel`: the stand-in (the slope
+/// model's wave moment) or the BEM stand-in (its Capytaine database's
+/// X₄₄(ω, β), up to the database's 6 rad/s).
+fn analysis(vessel: &Vessel) -> Operability {
     Operability::builder()
-        .vessel(&vessels::jh750_stand_in())
+        .vessel(vessel)
         .double_gyro(gyros::jh750_stand_in_pair())
         .climate(iacs_sized_table())
         .profile(OperationalProfile::all_headings(&[0.0, 2.5, 5.0]).unwrap())
@@ -65,11 +71,15 @@ fn analysis() -> Operability {
 }
 
 fn frequency_domain(c: &mut Criterion) {
-    let analysis = analysis();
+    let slope = analysis(&vessels::jh750_stand_in());
+    let database = analysis(&vessels::jh750_bem_stand_in());
     let mut group = c.benchmark_group("operability_frequency_domain");
     group.sample_size(20);
     group.bench_function("iacs_sized_x_7_headings_x_3_speeds", |b| {
-        b.iter(|| black_box(analysis.frequency_domain().unwrap()))
+        b.iter(|| black_box(slope.frequency_domain().unwrap()))
+    });
+    group.bench_function("iacs_sized_x_7_headings_x_3_speeds_hull_database", |b| {
+        b.iter(|| black_box(database.frequency_domain().unwrap()))
     });
     // The peer: one adaptive response-spectrum quadrature per cell, gyros
     // off and on, beam seas at rest (all it covers).

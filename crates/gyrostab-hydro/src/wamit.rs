@@ -57,6 +57,10 @@ pub const MAX_FILE_BYTES: u64 = 64 << 20;
 /// and imaginary parts (the columns are written to 6 or 7 digits).
 const MODULUS_TOLERANCE: f64 = 1e-4;
 
+/// Characters of a token echoed in a message: a line of junk is not
+/// repeated whole.
+const MAX_TOKEN_CHARS: usize = 40;
+
 /// The dimensional scales of a WAMIT file set: the length scale ULEN, m,
 /// and the density (kg/m³) and gravity (m/s²) of the run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,11 +93,48 @@ impl Default for WamitScaling {
 }
 
 impl WamitScaling {
+    /// Checks the scales, and that every factor the files are multiplied
+    /// by (ρL³ to ρL⁵, ρgL² to ρgL⁴) is a normal number: a ULEN whose
+    /// powers overflow or underflow would turn every coefficient into
+    /// infinity or zero.
     fn check(self) -> Result<Self> {
         crate::error::positive("length", self.length)?;
         crate::error::positive("density", self.density)?;
         crate::error::positive("gravity", self.gravity)?;
+        let factors = (3..=5)
+            .map(|power| self.density * self.length.powi(power))
+            .chain((2..=4).map(|power| self.density * self.gravity * self.length.powi(power)));
+        for factor in factors {
+            if !factor.is_normal() {
+                return Err(HydroError::OutOfRange {
+                    field: "length",
+                    value: self.length,
+                    expected: "a length scale whose powers ρL³…ρL⁵ and ρgL²…ρgL⁴ are \
+                               finite and not zero",
+                });
+            }
+        }
         Ok(self)
+    }
+}
+
+/// A number as a message shows it: in exponent form when it is huge or
+/// tiny, so that 1e308 is not written out in 309 digits.
+fn shown(value: f64) -> String {
+    if value != 0.0 && value.is_finite() && !(1e-6..1e9).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
+/// A token as a message shows it: its first [`MAX_TOKEN_CHARS`]
+/// characters.
+fn clipped(token: &str) -> String {
+    if token.chars().count() > MAX_TOKEN_CHARS {
+        token.chars().take(MAX_TOKEN_CHARS).collect::<String>() + "…"
+    } else {
+        token.to_owned()
     }
 }
 
@@ -149,10 +190,35 @@ impl Table<'_> {
                     .map_err(|token| HydroError::Wamit {
                         file: file.clone(),
                         line: line_number,
-                        message: format!("`{token}` is not a number"),
+                        message: format!("`{}` is not a number", clipped(&token)),
                     }),
             )
         })
+    }
+
+    /// `value × scale`, the coefficient `what` in SI units, if it is finite.
+    fn scaled(&self, line: usize, what: &str, value: f64, scale: f64) -> Result<f64> {
+        let product = value * scale;
+        if product.is_finite() {
+            Ok(product)
+        } else {
+            Err(self.error(
+                line,
+                format!(
+                    "{what} = {} is not finite in SI units (× {})",
+                    shown(value),
+                    shown(scale)
+                ),
+            ))
+        }
+    }
+
+    /// A database error of the whole file, as the file's error.
+    fn whole(&self, error: HydroError) -> HydroError {
+        match error {
+            HydroError::Database { message } => self.error(0, message),
+            other => other,
+        }
     }
 
     /// A mode number from a column that must hold an integer 1–99.
@@ -162,7 +228,7 @@ impl Table<'_> {
         } else {
             Err(self.error(
                 line,
-                format!("{column} = {value} is not a mode number (1, 2, …)"),
+                format!("{column} = {} is not a mode number (1, 2, …)", shown(value)),
             ))
         }
     }
@@ -201,11 +267,22 @@ fn split_numbers(line: &str) -> std::result::Result<Vec<f64>, String> {
 /// The frequency of a period column: ω = 2π/PER for PER > 0.
 fn frequency_of(table: &Table<'_>, line: usize, period: f64) -> Result<f64> {
     if period > 0.0 {
-        Ok(TAU / period)
+        let omega = TAU / period;
+        if omega.is_finite() {
+            Ok(omega)
+        } else {
+            Err(table.error(
+                line,
+                format!("period {} s is too short: ω = 2π/PER is not finite", shown(period)),
+            ))
+        }
     } else {
         Err(table.error(
             line,
-            format!("period {period} s is not positive (−1 and 0 are the zero- and infinite-frequency rows of a .1 file only)"),
+            format!(
+                "period {} s is not positive (−1 and 0 are the zero- and infinite-frequency rows of a .1 file only)",
+                shown(period)
+            ),
         ))
     }
 }
@@ -282,7 +359,7 @@ pub fn parse_radiation(
         };
         let power = 3 + i32::from(is_rotation(i)) + i32::from(is_rotation(j));
         let mass_scale = scaling.density * scaling.length.powi(power);
-        let added_mass = numbers[3] * mass_scale;
+        let added_mass = table.scaled(line, "A", numbers[3], mass_scale)?;
         let key = if scaling.radiating_mode_first {
             (column_index, row_index)
         } else {
@@ -291,7 +368,10 @@ pub fn parse_radiation(
         let duplicate = |previous: usize| {
             table.error(
                 line,
-                format!("the pair I = {i}, J = {j} at PER = {period} repeats line {previous}"),
+                format!(
+                    "the pair I = {i}, J = {j} at PER = {} repeats line {previous}",
+                    shown(period)
+                ),
             )
         };
         if limit_row {
@@ -305,7 +385,7 @@ pub fn parse_radiation(
             continue;
         }
         let omega = frequency_of(&table, line, period)?;
-        let damping = numbers[4] * mass_scale * omega;
+        let damping = table.scaled(line, "B", numbers[4], mass_scale * omega)?;
         let entry = rows.entry(omega.to_bits()).or_default();
         if let Some((_, _, previous)) = entry.insert(key, (added_mass, damping, line)) {
             return Err(duplicate(previous));
@@ -351,7 +431,8 @@ pub fn parse_radiation(
         added_mass.push(a);
         damping.push(b);
     }
-    let mut radiation = RadiationCoefficients::new(frequencies, added_mass, damping)?;
+    let mut radiation = RadiationCoefficients::new(frequencies, added_mass, damping)
+        .map_err(|error| table.whole(error))?;
     for (limit, name, is_zero) in [(&zero, "zero", true), (&infinite, "infinite", false)] {
         if limit.is_empty() {
             continue;
@@ -372,10 +453,11 @@ pub fn parse_radiation(
             a[(r, c)] = mass;
         }
         radiation = if is_zero {
-            radiation.with_added_mass_zero(a)?
+            radiation.with_added_mass_zero(a)
         } else {
-            radiation.with_added_mass_infinite(a)?
-        };
+            radiation.with_added_mass_infinite(a)
+        }
+        .map_err(|error| table.whole(error))?;
     }
     Ok(radiation)
 }
@@ -411,7 +493,7 @@ pub fn parse_excitation(
         if !(-180.0..=360.0).contains(&beta_deg) {
             return Err(table.error(
                 line,
-                format!("heading BETA = {beta_deg}° is outside [−180°, 360°]"),
+                format!("heading BETA = {}° is outside [−180°, 360°]", shown(beta_deg)),
             ));
         }
         let mode = table.mode(line, numbers[2], "I")?;
@@ -420,7 +502,11 @@ pub fn parse_excitation(
         if (norm - modulus).abs() > MODULUS_TOLERANCE * modulus.abs().max(norm) + 1e-12 {
             return Err(table.error(
                 line,
-                format!("|X| = {modulus} disagrees with |Re + i Im| = {norm}"),
+                format!(
+                    "|X| = {} disagrees with |Re + i Im| = {}",
+                    shown(modulus),
+                    shown(norm)
+                ),
             ));
         }
         let Some(index) = database_index(mode) else {
@@ -433,15 +519,19 @@ pub fn parse_excitation(
         let (_, by_frequency) = values
             .entry(heading_key)
             .or_insert((beta_deg.to_radians(), BTreeMap::new()));
+        let value = Complex::new(
+            table.scaled(line, "Re X", real, scale)?,
+            table.scaled(line, "Im X", imaginary, scale)?,
+        );
         let entry = by_frequency.entry(omega.to_bits()).or_default();
-        if let Some((_, previous)) =
-            entry.insert(index, (Complex::new(real, imaginary) * scale, line))
+        if let Some((_, previous)) = entry.insert(index, (value, line))
         {
             return Err(table.error(
                 line,
                 format!(
-                    "mode {mode} at PER = {}, BETA = {beta_deg}° repeats line {previous}",
-                    numbers[0]
+                    "mode {mode} at PER = {}, BETA = {}° repeats line {previous}",
+                    shown(numbers[0]),
+                    shown(beta_deg)
                 ),
             ));
         }
@@ -495,7 +585,7 @@ pub fn parse_excitation(
         .iter()
         .map(|bits| f64::from_bits(*bits))
         .collect();
-    ExcitationCoefficients::new(frequencies, headings, force)
+    ExcitationCoefficients::new(frequencies, headings, force).map_err(|error| table.whole(error))
 }
 
 /// Reads a `.hst` file's text: the roll–roll stiffness C44, N m/rad.
@@ -525,7 +615,7 @@ pub fn parse_roll_stiffness(text: &str, file: &str, scaling: WamitScaling) -> Re
                 ));
             }
             let scale = scaling.density * scaling.gravity * scaling.length.powi(4);
-            roll = Some((numbers[2] * scale, line));
+            roll = Some((table.scaled(line, "C", numbers[2], scale)?, line));
         }
     }
     roll.map(|(stiffness, _)| stiffness)

@@ -455,18 +455,32 @@ impl Operability {
 
     /// The moments of a case at unit significant wave height, gyros off and
     /// on, for each period column of the climate: `[column][heading][speed]`.
+    /// A database's excitation is interpolated in frequency once for all
+    /// headings ([`WaveGrid::excitation_at_nodes`]).
     fn unit_moments(&self) -> Result<Vec<UnitMoments>> {
+        let at_nodes = self
+            .excitation
+            .as_ref()
+            .map(|excitation| self.grid.excitation_at_nodes(excitation))
+            .transpose()?;
+        let moment_per_slope = self.off.wave_moment_per_slope();
+        self.unit_moments_from(|heading| {
+            self.grid
+                .inputs_from_nodes(heading, self.crests, at_nodes.as_ref(), moment_per_slope)
+        })
+    }
+
+    /// [`Self::unit_moments`] with the wave input of each heading (rad)
+    /// from `inputs`.
+    fn unit_moments_from(
+        &self,
+        inputs: impl Fn(f64) -> Result<Vec<f64>>,
+    ) -> Result<Vec<UnitMoments>> {
         let headings = self.profile.headings();
         let speeds = self.profile.speeds();
         let mut tables = Vec::with_capacity(headings.len() * speeds.len());
-        let moment_per_slope = self.off.wave_moment_per_slope();
         for heading in headings {
-            let inputs = self.grid.inputs(
-                heading.angle,
-                self.crests,
-                self.excitation.as_ref(),
-                moment_per_slope,
-            )?;
+            let inputs = inputs(heading.angle)?;
             for speed in speeds {
                 tables.push((
                     ResponseTable::new(&self.off, &self.grid, speed.speed, heading.angle, &inputs),
@@ -602,6 +616,12 @@ impl Operability {
             }
         }
         let unit = self.unit_moments()?;
+        Ok(self.result_from(&unit))
+    }
+
+    /// The cases, operability and limiting heights from the moments at
+    /// unit Hs.
+    fn result_from(&self, unit: &[UnitMoments]) -> OperabilityResult {
         let headings = self.profile.headings().len();
         let speeds = self.profile.speeds().len();
         let mut cases = Vec::new();
@@ -668,13 +688,13 @@ impl Operability {
                 }
             }
         }
-        Ok(OperabilityResult {
+        OperabilityResult {
             overall,
             by_heading_speed,
             by_heading,
             limiting,
             cases,
-        })
+        }
     }
 }
 
@@ -779,6 +799,81 @@ mod tests {
                 .iter()
                 .all(|l| l.hs.off > 11.5 && l.hs.on > 11.5)
         );
+    }
+
+    /// With the hull database, the analysis (its excitation interpolated
+    /// in frequency once, then blended between headings per direction)
+    /// equals the same analysis on the direct bilinear interpolation at
+    /// every node and direction, gyros off and on, long- and
+    /// short-crested: the reordering changes nothing but round-off.
+    #[test]
+    fn tabulated_excitation_equals_the_direct_interpolation() {
+        let text = "hs_m/tz_s,2.5,4.5,7.5\n0.5,1,1,0\n1.5,0,1,1\n";
+        for crests in [
+            Crests::Long,
+            Crests::Short(CosineSpreading::new(4.0).unwrap()),
+        ] {
+            let analysis = Operability::builder()
+                .vessel(&vessels::jh750_bem_stand_in())
+                .double_gyro(gyros::jh750_stand_in_pair())
+                .climate(ScatterDiagram::from_csv(text, "test.csv").unwrap())
+                .profile(
+                    OperationalProfile::from_degrees(
+                        &[(0.0, 1.0), (75.0, 1.0), (140.0, 1.0)],
+                        &[(0.0, 1.0), (4.0, 1.0)],
+                    )
+                    .unwrap(),
+                )
+                .criterion(nordforsk_fast_small_craft_roll())
+                .criterion(criteria::precession_on_stops(0.02).unwrap())
+                .crests(crests)
+                .panels(150)
+                .build()
+                .unwrap();
+            let excitation = analysis.excitation().unwrap();
+            let moment_per_slope = analysis.off.wave_moment_per_slope();
+            let direct = analysis
+                .unit_moments_from(|heading| {
+                    analysis
+                        .grid
+                        .inputs(heading, crests, Some(excitation), moment_per_slope)
+                })
+                .unwrap();
+            let reference = analysis.result_from(&direct);
+            let result = analysis.frequency_domain().unwrap();
+            let close = |a: f64, b: f64| {
+                (a.is_infinite() && b.is_infinite()) || (a - b).abs() <= 1e-12 * b.abs()
+            };
+            assert_eq!(result.cases.len(), reference.cases.len());
+            let mut compared = 0;
+            for (case, expected) in result.cases.iter().zip(&reference.cases) {
+                for (values, expected) in [(&case.off, &expected.off), (&case.on, &expected.on)] {
+                    assert!(values.roll_std > 0.0);
+                    for (a, b) in [
+                        (values.roll_std, expected.roll_std),
+                        (values.roll_rate_std, expected.roll_rate_std),
+                        (values.roll_acceleration_std, expected.roll_acceleration_std),
+                        (values.precession_std, expected.precession_std),
+                    ]
+                    .into_iter()
+                    .chain(
+                        values
+                            .values
+                            .iter()
+                            .copied()
+                            .zip(expected.values.iter().copied()),
+                    ) {
+                        assert!(close(a, b), "{crests:?}: {a} vs {b}");
+                        compared += 1;
+                    }
+                }
+            }
+            assert!(compared > 100);
+            assert!(result.cases.iter().any(|c| c.on.precession_std > 0.0));
+            for (l, e) in result.limiting.iter().zip(&reference.limiting) {
+                assert!(close(l.hs.off, e.hs.off) && close(l.hs.on, e.hs.on));
+            }
+        }
     }
 
     /// The limiting Hs agrees with the cell verdicts: a cell passes exactly

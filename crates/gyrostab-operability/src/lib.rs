@@ -72,5 +72,7 @@ pub use climate::{Cell, PeriodKind, ScatterDiagram, SpectrumFamily};
 pub use criteria::{Criterion, Quantity};
 pub use error::{Location, OperabilityError, Result};
 pub use profile::{Heading, OperationalProfile, Speed};
-pub use response::{Crests, DEFAULT_PANELS, LOWEST_FREQUENCY, Moments, ResponseTable, WaveGrid};
+pub use response::{
+    Crests, DEFAULT_PANELS, LOWEST_FREQUENCY, Moments, NodeExcitation, ResponseTable, WaveGrid,
+};
 pub use time_domain::{CaseCheck, TimeDomainReport, TimeDomainSettings};

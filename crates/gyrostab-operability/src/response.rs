@@ -36,12 +36,20 @@
 //! along the mean direction. The database is a zero-speed one: X₄₄ is taken at
 //! the wave frequency, the response at the encounter frequency, which is
 //! the usual approximation at low Froude numbers.
+//!
+//! The database is interpolated linearly in frequency along each of its
+//! headings, then linearly between headings. The first step does not
+//! depend on the direction, so [`NodeExcitation`] does it once per
+//! analysis, at every node and database heading; each direction of each
+//! heading then only blends two tabulated columns. That is the same
+//! bilinear interpolation, reordered (equal to round-off), and takes the
+//! database case from some 3 million interpolations to a few thousand.
 
 use gyrostab_hydro::ExcitationCoefficients;
 use gyrostab_sea::{
     CosineSpreading, GRAVITY, Spectrum, encounter_frequency, long_crested_beam_sea_share,
 };
-use gyrostab_sim::frequency::{LinearisedSystem, roll_excitation};
+use gyrostab_sim::frequency::{Complex, LinearisedSystem, roll_excitation};
 
 use crate::error::{OperabilityError, Result, positive};
 
@@ -136,6 +144,11 @@ impl WaveGrid {
     /// zero-speed database's usual low-Froude-number use);
     /// `moment_per_slope` is Δ·GM·r.
     ///
+    /// This interpolates the database at every node and direction; for
+    /// several headings, [`WaveGrid::excitation_at_nodes`] and
+    /// [`WaveGrid::inputs_from_nodes`] give the same input (to round-off)
+    /// with the frequency interpolation done once.
+    ///
     /// # Errors
     /// [`OperabilityError::Sim`] if the database cannot be interpolated at
     /// a node or direction (a heading outside its headings).
@@ -147,16 +160,7 @@ impl WaveGrid {
         moment_per_slope: f64,
     ) -> Result<Vec<f64>> {
         let Some(excitation) = excitation else {
-            let share = crests.beam_sea_share(heading);
-            return Ok(self
-                .nodes
-                .iter()
-                .zip(&self.weights)
-                .map(|(&omega, &weight)| {
-                    let slope = omega * omega / GRAVITY;
-                    weight * share * slope * slope
-                })
-                .collect());
+            return Ok(self.slope_inputs(heading, crests));
         };
         let directions = Directions::new(heading, crests);
         let scale = 1.0 / (moment_per_slope * moment_per_slope);
@@ -165,6 +169,126 @@ impl WaveGrid {
             .zip(&self.weights)
             .map(|(&omega, &weight)| Ok(weight * directions.energy(excitation, omega)? * scale))
             .collect()
+    }
+
+    /// The database's roll excitation at every node along each of its
+    /// headings, for [`WaveGrid::inputs_from_nodes`].
+    ///
+    /// # Errors
+    /// [`OperabilityError::Sim`] if the database cannot be interpolated at
+    /// a node (a node above its highest frequency).
+    pub fn excitation_at_nodes(
+        &self,
+        excitation: &ExcitationCoefficients,
+    ) -> Result<NodeExcitation> {
+        let headings = excitation.headings().to_vec();
+        let mut roll = Vec::with_capacity(headings.len() * self.nodes.len());
+        for &beta in &headings {
+            for &omega in &self.nodes {
+                roll.push(roll_excitation(excitation, omega, beta)?);
+            }
+        }
+        Ok(NodeExcitation {
+            headings,
+            nodes: self.nodes.len(),
+            roll,
+        })
+    }
+
+    /// [`WaveGrid::inputs`] from the excitation tabulated at the nodes
+    /// (`None`: the slope model): each direction blends the two database
+    /// headings about it, the frequency interpolation already done.
+    ///
+    /// # Errors
+    /// [`OperabilityError::InvalidSetting`] for a table of another grid, or
+    /// a direction outside the database's headings.
+    pub fn inputs_from_nodes(
+        &self,
+        heading: f64,
+        crests: Crests,
+        excitation: Option<&NodeExcitation>,
+        moment_per_slope: f64,
+    ) -> Result<Vec<f64>> {
+        let Some(excitation) = excitation else {
+            return Ok(self.slope_inputs(heading, crests));
+        };
+        if excitation.nodes != self.nodes.len() {
+            return Err(OperabilityError::InvalidSetting {
+                name: "excitation at nodes".into(),
+                value: excitation.nodes as f64,
+                expected: "a table of this grid's nodes (the value is its node count)",
+            });
+        }
+        let directions = Directions::new(heading, crests);
+        let mut energy = vec![0.0; self.nodes.len()];
+        for &(beta, share) in &directions.directions {
+            let (low, high, weight) = excitation.bracket(beta)?;
+            let count = excitation.nodes;
+            let first = &excitation.roll[low * count..(low + 1) * count];
+            let second = &excitation.roll[high * count..(high + 1) * count];
+            let (a, b) = (Complex::from(1.0 - weight), Complex::from(weight));
+            for ((e, x), y) in energy.iter_mut().zip(first).zip(second) {
+                *e += share * (x * a + y * b).norm_sqr();
+            }
+        }
+        let scale = 1.0 / (moment_per_slope * moment_per_slope);
+        Ok(energy
+            .iter()
+            .zip(&self.weights)
+            .map(|(&e, &weight)| weight * e * scale)
+            .collect())
+    }
+
+    /// The slope model's input: share (ω²/g)² times the weight.
+    fn slope_inputs(&self, heading: f64, crests: Crests) -> Vec<f64> {
+        let share = crests.beam_sea_share(heading);
+        self.nodes
+            .iter()
+            .zip(&self.weights)
+            .map(|(&omega, &weight)| {
+                let slope = omega * omega / GRAVITY;
+                weight * share * slope * slope
+            })
+            .collect()
+    }
+}
+
+/// A hull database's roll excitation X₄₄ interpolated in frequency at a
+/// [`WaveGrid`]'s nodes, along each of the database's headings (with the
+/// simulation layer's extension below its lowest frequency,
+/// [`roll_excitation`]): what does not depend on the direction, computed
+/// once per analysis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NodeExcitation {
+    /// The database's headings, rad, increasing.
+    headings: Vec<f64>,
+    /// Nodes per heading.
+    nodes: usize,
+    /// X₄₄ per metre of wave amplitude, N m/m, heading by heading.
+    roll: Vec<Complex<f64>>,
+}
+
+impl NodeExcitation {
+    /// The database headings about `beta` (rad) and the weight of the
+    /// upper one, as the database's own interpolation takes them.
+    fn bracket(&self, beta: f64) -> Result<(usize, usize, f64)> {
+        let headings = &self.headings;
+        let (first, last) = (headings[0], headings[headings.len() - 1]);
+        if !(beta >= first && beta <= last) {
+            return Err(OperabilityError::InvalidSetting {
+                name: "direction".into(),
+                value: beta.to_degrees(),
+                expected: "a wave direction (deg) within the hydrodynamic database's headings",
+            });
+        }
+        if headings.len() == 1 {
+            return Ok((0, 0, 0.0));
+        }
+        let upper = headings
+            .partition_point(|&value| value < beta)
+            .clamp(1, headings.len() - 1);
+        let (low, high) = (headings[upper - 1], headings[upper]);
+        Ok((upper - 1, upper, (beta - low) / (high - low)))
     }
 }
 
