@@ -1542,11 +1542,15 @@ struct Run {
 
 /// Runs `gyrostab args…` in a fresh folder holding `files`, killed after
 /// [`DEADLINE`].
-fn run_binary(args: &[String], files: &[(&str, &str)]) -> Result<Run, TestCaseError> {
+fn run_binary<N: AsRef<str>, C: AsRef<[u8]>>(
+    args: &[String],
+    files: &[(N, C)],
+) -> Result<Run, TestCaseError> {
     let folder =
         tempfile::tempdir().map_err(|error| fail(format!("no temporary folder: {error}")))?;
-    for (name, text) in files {
-        std::fs::write(folder.path().join(name), text)
+    for (name, content) in files {
+        let name = name.as_ref();
+        std::fs::write(folder.path().join(name), content)
             .map_err(|error| fail(format!("cannot write {name}: {error}")))?;
     }
     let command_line = format!("gyrostab {}", shell_words(args));
@@ -1613,7 +1617,7 @@ fn run_binary(args: &[String], files: &[(&str, &str)]) -> Result<Run, TestCaseEr
     let stderr = stderr.join().unwrap_or_default();
     let mut written = Vec::new();
     list_files(folder.path(), folder.path(), &mut written);
-    written.retain(|name| !files.iter().any(|(input, _)| input == name));
+    written.retain(|name| !files.iter().any(|(input, _)| input.as_ref() == name));
     #[cfg(unix)]
     let signal = std::os::unix::process::ExitStatusExt::signal(&status);
     #[cfg(not(unix))]
@@ -2247,5 +2251,616 @@ fn size_options_give_a_result_or_name_the_option() {
         0x5123_0005,
         size_line(),
         command_property(size_nulls),
+    );
+}
+
+// ------------------------------------------------------ hydrodynamics
+
+/// The built-in boat's WAMIT files, as Capytaine's exporter wrote them
+/// (the radiating mode first): one base the corruptions start from.
+const JH750_FILES: [&str; 3] = [
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../gyrostab-hydro/data/jh750/jh750.1"
+    )),
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../gyrostab-hydro/data/jh750/jh750.3"
+    )),
+    include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../gyrostab-hydro/data/jh750/jh750.hst"
+    )),
+];
+
+/// The extensions of a database's files, in the order of [`JH750_FILES`].
+const WAMIT_EXTENSIONS: [&str; 3] = [".1", ".3", ".hst"];
+
+/// The name (without extension) the case's files are written under.
+const WAMIT_BASE: &str = "boat";
+
+/// A small database of plausible coefficients (non-dimensional, as the
+/// files hold them): A44 = a∞ + c/(1 + ω²), B̄44 = b ω e^{−ω/2}, or, when
+/// `constant`, A44 = a∞ and B44 = 0 at every period (no memory to fit).
+#[derive(Debug, Clone)]
+struct SmallDatabase {
+    /// Periods, s, in the order written (not sorted).
+    periods: Vec<f64>,
+    /// Sway beside roll (the coupled pair), or roll alone.
+    sway: bool,
+    added_infinite: f64,
+    added_rise: f64,
+    damping_scale: f64,
+    constant: bool,
+    /// The PER = −1 and PER = 0 rows.
+    limit_rows: (bool, bool),
+    headings_deg: Vec<f64>,
+    /// Roll excitation scale, non-dimensional.
+    excitation_scale: f64,
+    stiffness: f64,
+    /// Numbers run together where a sign separates them (fixed-width
+    /// Fortran columns), else tab- and space-separated.
+    run_together: bool,
+}
+
+impl SmallDatabase {
+    fn added(&self, omega: f64) -> f64 {
+        if self.constant {
+            self.added_infinite
+        } else {
+            self.added_infinite + self.added_rise / (1.0 + omega * omega)
+        }
+    }
+
+    fn damping(&self, omega: f64) -> f64 {
+        if self.constant {
+            0.0
+        } else {
+            self.damping_scale * omega * (-omega / 2.0).exp()
+        }
+    }
+
+    /// One row of numbers, the integers among them as integers.
+    fn row(&self, numbers: &[f64], integers: &[usize]) -> String {
+        let mut line = String::new();
+        for (column, value) in numbers.iter().enumerate() {
+            let text = if integers.contains(&column) {
+                format!("{value:>5}")
+            } else {
+                format!("{value:.7E}")
+            };
+            if column > 0 && !(self.run_together && text.starts_with('-')) {
+                line.push_str(if column % 2 == 0 { "\t" } else { "  " });
+            }
+            line.push_str(&text);
+        }
+        line.push('\n');
+        line
+    }
+
+    /// The `.1`, `.3` and `.hst` texts.
+    fn files(&self) -> [String; 3] {
+        let modes: &[f64] = if self.sway { &[2.0, 4.0] } else { &[4.0] };
+        // The sway entries of the pair, relative to roll's.
+        let share = |i: f64, j: f64| match (i == 4.0, j == 4.0) {
+            (true, true) => 1.0,
+            (false, false) => 3.0,
+            _ => -0.4,
+        };
+        let mut radiation = String::new();
+        let limits = [
+            (self.limit_rows.0, -1.0, self.added(0.0)),
+            (self.limit_rows.1, 0.0, self.added_infinite),
+        ];
+        for (present, period, added) in limits {
+            for &i in modes.iter().filter(|_| present) {
+                for &j in modes {
+                    radiation += &self.row(&[period, i, j, share(i, j) * added], &[1, 2]);
+                }
+            }
+        }
+        for &period in &self.periods {
+            let omega = std::f64::consts::TAU / period;
+            for &i in modes {
+                for &j in modes {
+                    let (a, b) = (self.added(omega), self.damping(omega));
+                    radiation +=
+                        &self.row(&[period, i, j, share(i, j) * a, share(i, j) * b], &[2, 1]);
+                }
+            }
+        }
+        let mut excitation = String::new();
+        for &heading in &self.headings_deg {
+            for &period in &self.periods {
+                let omega = std::f64::consts::TAU / period;
+                for &mode in modes {
+                    let size = self.excitation_scale
+                        * share(mode, 4.0).abs()
+                        * heading.to_radians().sin().abs().max(1e-3)
+                        / (1.0 + omega * omega);
+                    let phase: f64 = 90.0 - 10.0 * omega;
+                    let (re, im) = (
+                        size * phase.to_radians().cos(),
+                        size * phase.to_radians().sin(),
+                    );
+                    excitation += &self.row(&[period, heading, mode, size, phase, re, im], &[2]);
+                }
+            }
+        }
+        let stiffness = self.row(&[3.0, 3.0, 4.0 * self.stiffness], &[0, 1])
+            + &self.row(&[4.0, 4.0, self.stiffness], &[0, 1]);
+        [radiation, excitation, stiffness]
+    }
+}
+
+fn small_database() -> impl Strategy<Value = SmallDatabase> {
+    let periods = (
+        prop_oneof![8 => 6usize..=16, 1 => 1usize..=5],
+        0.6f64..3.0,
+        4.0f64..40.0,
+        any::<bool>(),
+    )
+        .prop_map(|(count, shortest, longest, reversed)| {
+            let mut periods: Vec<f64> = (0..count)
+                .map(|k| {
+                    let fraction = k as f64 / (count.max(2) - 1) as f64;
+                    shortest * (longest / shortest).powf(fraction)
+                })
+                .collect();
+            if reversed {
+                periods.reverse();
+            }
+            periods
+        });
+    let headings = prop::sample::subsequence(
+        vec![0.0, 30.0, 45.0, 60.0, 90.0, 120.0, 150.0, 180.0],
+        1..=5,
+    );
+    (
+        periods,
+        any::<bool>(),
+        (
+            0.02f64..2.0,
+            0.0f64..1.0,
+            0.0f64..0.5,
+            prop::bool::weighted(0.1),
+        ),
+        (prop::bool::weighted(0.8), prop::bool::weighted(0.8)),
+        headings,
+        0.01f64..2.0,
+        0.01f64..5.0,
+        prop::bool::weighted(0.3),
+    )
+        .prop_map(
+            |(
+                periods,
+                sway,
+                (added_infinite, added_rise, damping_scale, constant),
+                limit_rows,
+                headings_deg,
+                excitation_scale,
+                stiffness,
+                run_together,
+            )| SmallDatabase {
+                periods,
+                sway,
+                added_infinite,
+                added_rise,
+                damping_scale,
+                constant,
+                limit_rows,
+                headings_deg,
+                excitation_scale,
+                stiffness,
+                run_together,
+            },
+        )
+}
+
+/// What a case's files start from.
+#[derive(Debug, Clone)]
+enum WamitBase {
+    /// The built-in boat's files.
+    BuiltIn,
+    Small(SmallDatabase),
+}
+
+/// Tokens that replace a number: the non-finite spellings, the ends of
+/// `f64`, numbers past them, wrong modes and periods, no number.
+const WAMIT_TOKENS: [&str; 30] = [
+    "nan",
+    "NaN",
+    "-nan",
+    "inf",
+    "-Infinity",
+    "1e308",
+    "-1e308",
+    "1.7976931348623157E+308",
+    "1D+300",
+    "-9.9e307",
+    "1e400",
+    "1e-320",
+    "5e-324",
+    "0",
+    "-0",
+    "-1",
+    "-1.0",
+    "0.0",
+    "4.5",
+    "99",
+    "100",
+    "3",
+    "7",
+    "1e15",
+    "x",
+    "--1",
+    "1.0.0",
+    "0x10",
+    "1e",
+    "+",
+];
+
+/// A corruption of one file.
+#[derive(Debug, Clone)]
+enum Corruption {
+    /// The line cut after some of its characters.
+    TruncateLine(prop::sample::Index, prop::sample::Index),
+    /// A number replaced by one of [`WAMIT_TOKENS`].
+    ReplaceToken(prop::sample::Index, prop::sample::Index, &'static str),
+    /// A column dropped from a line.
+    DropToken(prop::sample::Index, prop::sample::Index),
+    /// A column added to a line.
+    AddToken(prop::sample::Index, &'static str),
+    DeleteLine(prop::sample::Index),
+    DuplicateLine(prop::sample::Index),
+    SwapLines(prop::sample::Index, prop::sample::Index),
+    /// Every row of one period (or, in a `.hst`, of one `I`) deleted.
+    DeletePeriod(prop::sample::Index),
+    /// Bytes inserted anywhere: invalid UTF-8, NUL, control characters.
+    Junk(prop::sample::Index, Vec<u8>),
+    /// The file cut at a byte.
+    TruncateFile(prop::sample::Index),
+    Empty,
+    /// Windows line ends.
+    CrLf,
+    /// Every number multiplied by a huge or tiny factor (written as a new
+    /// exponent).
+    Exponent(i32),
+}
+
+fn corruption() -> impl Strategy<Value = Corruption> {
+    use prop::sample::Index;
+    prop_oneof![
+        3 => (any::<Index>(), any::<Index>()).prop_map(|(l, k)| Corruption::TruncateLine(l, k)),
+        6 => (any::<Index>(), any::<Index>(), prop::sample::select(WAMIT_TOKENS.to_vec()))
+            .prop_map(|(l, t, w)| Corruption::ReplaceToken(l, t, w)),
+        2 => (any::<Index>(), any::<Index>()).prop_map(|(l, t)| Corruption::DropToken(l, t)),
+        2 => (any::<Index>(), prop::sample::select(WAMIT_TOKENS.to_vec()))
+            .prop_map(|(l, w)| Corruption::AddToken(l, w)),
+        2 => any::<Index>().prop_map(Corruption::DeleteLine),
+        2 => any::<Index>().prop_map(Corruption::DuplicateLine),
+        1 => (any::<Index>(), any::<Index>()).prop_map(|(a, b)| Corruption::SwapLines(a, b)),
+        3 => any::<Index>().prop_map(Corruption::DeletePeriod),
+        2 => (any::<Index>(), prop::collection::vec(any::<u8>(), 1..16))
+            .prop_map(|(at, bytes)| Corruption::Junk(at, bytes)),
+        1 => any::<Index>().prop_map(Corruption::TruncateFile),
+        1 => Just(Corruption::Empty),
+        1 => Just(Corruption::CrLf),
+        1 => prop::sample::select(vec![-330, -300, -30, 30, 300, 330]).prop_map(Corruption::Exponent),
+    ]
+}
+
+/// The spans of a line's whitespace-separated tokens.
+fn token_spans(line: &[u8]) -> Vec<(usize, usize)> {
+    let mut spans = Vec::new();
+    let mut start = None;
+    for (index, byte) in line.iter().enumerate() {
+        match (byte.is_ascii_whitespace(), start) {
+            (false, None) => start = Some(index),
+            (true, Some(from)) => {
+                spans.push((from, index));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(from) = start {
+        spans.push((from, line.len()));
+    }
+    spans
+}
+
+impl Corruption {
+    fn apply(&self, content: &mut Vec<u8>) {
+        let mut lines: Vec<Vec<u8>> = content.split(|&b| b == b'\n').map(<[u8]>::to_vec).collect();
+        // The lines that hold something (the last, after the final line
+        // end, is empty).
+        let filled: Vec<usize> = (0..lines.len())
+            .filter(|&k| !token_spans(&lines[k]).is_empty())
+            .collect();
+        let pick = |index: &prop::sample::Index| {
+            (!filled.is_empty()).then(|| filled[index.index(filled.len())])
+        };
+        match self {
+            Corruption::TruncateLine(line, keep) => {
+                if let Some(k) = pick(line) {
+                    let length = keep.index(lines[k].len().max(1));
+                    lines[k].truncate(length);
+                }
+            }
+            Corruption::ReplaceToken(line, token, with) => {
+                if let Some(k) = pick(line) {
+                    let spans = token_spans(&lines[k]);
+                    let (from, to) = spans[token.index(spans.len())];
+                    lines[k].splice(from..to, with.bytes());
+                }
+            }
+            Corruption::DropToken(line, token) => {
+                if let Some(k) = pick(line) {
+                    let spans = token_spans(&lines[k]);
+                    let (from, to) = spans[token.index(spans.len())];
+                    lines[k].drain(from..to);
+                }
+            }
+            Corruption::AddToken(line, with) => {
+                if let Some(k) = pick(line) {
+                    lines[k].push(b' ');
+                    lines[k].extend(with.bytes());
+                }
+            }
+            Corruption::DeleteLine(line) => {
+                if let Some(k) = pick(line) {
+                    lines.remove(k);
+                }
+            }
+            Corruption::DuplicateLine(line) => {
+                if let Some(k) = pick(line) {
+                    let copy = lines[k].clone();
+                    lines.insert(k + 1, copy);
+                }
+            }
+            Corruption::SwapLines(a, b) => {
+                if let (Some(a), Some(b)) = (pick(a), pick(b)) {
+                    lines.swap(a, b);
+                }
+            }
+            Corruption::DeletePeriod(which) => {
+                let first = |line: &Vec<u8>| {
+                    token_spans(line)
+                        .first()
+                        .map(|&(from, to)| line[from..to].to_vec())
+                };
+                let mut periods: Vec<Vec<u8>> = Vec::new();
+                for line in &lines {
+                    if let Some(period) = first(line) {
+                        if !periods.contains(&period) {
+                            periods.push(period);
+                        }
+                    }
+                }
+                if !periods.is_empty() {
+                    let period = periods[which.index(periods.len())].clone();
+                    lines.retain(|line| first(line).as_ref() != Some(&period));
+                }
+            }
+            Corruption::Junk(at, bytes) => {
+                let mut joined = lines.join(&b'\n');
+                let position = at.index(joined.len() + 1);
+                joined.splice(position..position, bytes.iter().copied());
+                *content = joined;
+                return;
+            }
+            Corruption::TruncateFile(at) => {
+                let mut joined = lines.join(&b'\n');
+                joined.truncate(at.index(joined.len().max(1)));
+                *content = joined;
+                return;
+            }
+            Corruption::Empty => lines.clear(),
+            Corruption::CrLf => {
+                for line in &mut lines {
+                    line.push(b'\r');
+                }
+            }
+            Corruption::Exponent(shift) => {
+                for line in &mut lines {
+                    let mut out = Vec::with_capacity(line.len() + 16);
+                    for (column, &(from, to)) in token_spans(line).iter().enumerate() {
+                        if column > 0 {
+                            out.push(b' ');
+                        }
+                        let token = &line[from..to];
+                        // The integer columns (modes) are left alone.
+                        if token.contains(&b'.') {
+                            out.extend(token);
+                            out.extend(format!("E{shift}").bytes());
+                        } else {
+                            out.extend(token);
+                        }
+                    }
+                    *line = out;
+                }
+            }
+        }
+        *content = lines.join(&b'\n');
+    }
+}
+
+/// A `hydrodynamics` command line and the WAMIT files of its folder.
+#[derive(Clone)]
+struct HydrodynamicsCase {
+    args: Vec<String>,
+    base: WamitBase,
+    /// Which of `.1`, `.3`, `.hst` are written.
+    present: [bool; 3],
+    /// Per file (an index of [`WAMIT_EXTENSIONS`]), what was done to it.
+    corruptions: Vec<(usize, Corruption)>,
+}
+
+impl fmt::Debug for HydrodynamicsCase {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "gyrostab {}", shell_words(&self.args))?;
+        for (present, extension) in self.present.iter().zip(WAMIT_EXTENSIONS) {
+            if *present {
+                write!(f, " [{WAMIT_BASE}{extension}]")?;
+            }
+        }
+        write!(f, " from {:?}", self.base)?;
+        for (file, corruption) in &self.corruptions {
+            write!(
+                f,
+                "; {WAMIT_BASE}{}: {corruption:?}",
+                WAMIT_EXTENSIONS[*file]
+            )?;
+        }
+        Ok(())
+    }
+}
+
+impl HydrodynamicsCase {
+    /// The files written, corrupted.
+    fn files(&self) -> Vec<(String, Vec<u8>)> {
+        let texts = match &self.base {
+            WamitBase::BuiltIn => JH750_FILES.map(str::to_owned),
+            WamitBase::Small(database) => database.files(),
+        };
+        texts
+            .into_iter()
+            .enumerate()
+            .filter(|(index, _)| self.present[*index])
+            .map(|(index, text)| {
+                let mut content = text.into_bytes();
+                for (_, corruption) in self.corruptions.iter().filter(|(file, _)| *file == index) {
+                    corruption.apply(&mut content);
+                }
+                (format!("{WAMIT_BASE}{}", WAMIT_EXTENSIONS[index]), content)
+            })
+            .collect()
+    }
+
+    fn corrupted(&self) -> bool {
+        self.corruptions.iter().any(|(file, _)| self.present[*file])
+    }
+}
+
+/// `hydrodynamics` of a random, often corrupted, WAMIT file set, with
+/// random options.
+fn hydrodynamics_case() -> impl Strategy<Value = HydrodynamicsCase> {
+    let base = prop_oneof![
+        1 => Just(WamitBase::BuiltIn),
+        2 => small_database().prop_map(WamitBase::Small),
+    ];
+    let present = (
+        prop::bool::weighted(0.95),
+        prop::bool::weighted(0.7),
+        prop::bool::weighted(0.7),
+    )
+        .prop_map(|(radiation, excitation, stiffness)| [radiation, excitation, stiffness]);
+    let corruptions = prop_oneof![
+        1 => Just(Vec::new()),
+        4 => prop::collection::vec((0usize..3, corruption()), 1..=3),
+    ];
+    let database = prop_oneof![
+        40 => Just(WAMIT_BASE.to_owned()),
+        1 => Just("missing".to_owned()),
+        1 => Just(format!("{WAMIT_BASE}.1")),
+        1 => Just(".".to_owned()),
+        1 => Just(String::new()),
+    ]
+    .boxed();
+    let plots = prop_oneof![
+        9 => Just(vec!["--no-plots".to_owned()]),
+        1 => Just(vec!["--out".to_owned(), "plots".to_owned()]),
+    ]
+    .boxed();
+    let options = vec![
+        maybe(0.95, "--database", database),
+        flag(0.5, "--radiating-mode-first"),
+        maybe(0.2, "--ulen", real_text(0.2, 5.0)),
+        maybe(0.1, "--density", real_text(900.0, 1100.0)),
+        maybe(0.1, "--gravity", real_text(9.0, 10.0)),
+        maybe(0.2, "--max-order", count_text(2..=10)),
+        maybe(0.2, "--tolerance", real_text(0.001, 0.3)),
+        plots,
+        report_options(),
+        extra(),
+    ];
+    (base, present, corruptions, options).prop_map(|(base, present, corruptions, options)| {
+        let mut args = vec!["hydrodynamics".to_owned()];
+        args.extend(options.into_iter().flatten());
+        HydrodynamicsCase {
+            args,
+            base,
+            present,
+            corruptions,
+        }
+    })
+}
+
+/// `hydrodynamics`'s: what the database does not hold (A44(0), A44(∞),
+/// C44, the excitation, beam seas outside its headings), and the fit or
+/// the constant coefficients, one of which is there.
+fn hydrodynamics_nulls(document: &Json, path: &str) -> bool {
+    let no_fit = document["fit"].is_null();
+    match path {
+        "added_inertia_zero_kg_m2"
+        | "added_inertia_infinite_kg_m2"
+        | "roll_stiffness_n_m_per_rad"
+        | "excitation"
+        | "frequencies[].beam_excitation_n_m_per_m"
+        | "frequencies[].beam_excitation_phase_deg" => true,
+        "fit" => !document["constant_coefficients"].is_null(),
+        "constant_coefficients" => !no_fit,
+        "retardation[].model_n_m_per_rad" => no_fit,
+        _ => false,
+    }
+}
+
+/// Every `hydrodynamics` command line on every WAMIT file set gives the
+/// tables or an error naming the option, or the file and its line, and
+/// writes nothing when it refuses.
+#[test]
+fn hydrodynamics_files_and_options_give_a_result_or_name_the_file() {
+    check(
+        "hydrodynamics",
+        0x4D7D_0006,
+        hydrodynamics_case(),
+        |case, tally| {
+            let files = case.files();
+            let run = run_binary(&case.args, &files)?;
+            tally.timed(run.elapsed, || format!("{case:?}"));
+            let code = run.expect_result(hydrodynamics_nulls)?;
+            let line = run
+                .error_lines()
+                .first()
+                .copied()
+                .unwrap_or_default()
+                .to_owned();
+            // A file's error names the file, and its line when one line is
+            // at fault.
+            let names_file = WAMIT_EXTENSIONS
+                .iter()
+                .any(|extension| line.contains(&format!("{WAMIT_BASE}{extension}")));
+            let outcome = match code {
+                2 if names_file => {
+                    let at_line = if line.contains(", line ") {
+                        "line"
+                    } else {
+                        "file"
+                    };
+                    format!("exit 2 {at_line}: {}", run.cause())
+                }
+                2 => format!(
+                    "exit 2 {}: {}",
+                    run.named().unwrap_or_default(),
+                    run.cause()
+                ),
+                1 => format!("exit 1 ({})", run.cause()),
+                _ if case.corrupted() => "exit 0 corrupted".to_owned(),
+                _ => "exit 0".to_owned(),
+            };
+            tally.add(outcome);
+            Ok(())
+        },
     );
 }
