@@ -752,15 +752,6 @@ fn text_report(
         t.push('\n');
     }
     let kind = climate.period_kind().symbol();
-    t.push_str(&format!(
-        "\nlimiting Hs, m, off / on, at {:.1} m/s (rows: heading, columns: {kind}, s)\n",
-        speed(analysis, 0)
-    ));
-    t.push_str(&format!("{:>12}", "heading deg"));
-    for p in climate.periods() {
-        t.push_str(&format!("{:>14}", format!("{p}")));
-    }
-    t.push('\n');
     // Above 100 m nothing in the climate limits (long-crested head and
     // following seas do not roll this one-DOF model at all).
     let fmt = |v: f64| {
@@ -770,19 +761,30 @@ fn text_report(
             "-".to_owned()
         }
     };
-    for h in 0..analysis.profile().headings().len() {
-        t.push_str(&format!("{:>12.0}", heading_deg(analysis, h)));
-        for l in result
-            .limiting
-            .iter()
-            .filter(|l| l.heading == h && l.speed == 0)
-        {
-            t.push_str(&format!(
-                "{:>14}",
-                format!("{} / {}", fmt(l.hs.off), fmt(l.hs.on))
-            ));
+    for s in 0..analysis.profile().speeds().len() {
+        t.push_str(&format!(
+            "\nlimiting Hs, m, off / on, at {:.1} m/s (rows: heading, columns: {kind}, s)\n",
+            speed(analysis, s)
+        ));
+        t.push_str(&format!("{:>12}", "heading deg"));
+        for p in climate.periods() {
+            t.push_str(&format!("{:>14}", format!("{p}")));
         }
         t.push('\n');
+        for h in 0..analysis.profile().headings().len() {
+            t.push_str(&format!("{:>12.0}", heading_deg(analysis, h)));
+            for l in result
+                .limiting
+                .iter()
+                .filter(|l| l.heading == h && l.speed == s)
+            {
+                t.push_str(&format!(
+                    "{:>14}",
+                    format!("{} / {}", fmt(l.hs.off), fmt(l.hs.on))
+                ));
+            }
+            t.push('\n');
+        }
     }
     match report {
         None => t.push_str("\ntime-domain checks: not run\n"),
@@ -973,45 +975,66 @@ fn heading_figure(analysis: &Operability, result: &OperabilityResult) -> PolarFi
     figure
 }
 
-/// Limiting Hs against period at the first speed, one line per heading.
+/// Limiting Hs shown at most, m: a heading that barely rolls the vessel
+/// (near head or following seas) can have a limit far above any sea, and
+/// would flatten the other headings' lines.
+const PLOT_HS_CAP: f64 = 20.0;
+
+/// Limiting Hs against period, one line per heading: a pair of panels,
+/// gyros off above gyros on, for every speed of the profile in its order,
+/// all on one y range so that panels compare by eye.
 fn limit_figure(analysis: &Operability, result: &OperabilityResult) -> Figure {
+    let speeds = analysis.profile().speeds().len();
     let mut panels = Vec::new();
-    for on in [false, true] {
-        let mut lines = Vec::new();
-        for h in 0..analysis.profile().headings().len() {
-            let points: Vec<(f64, f64)> = result
-                .limiting
-                .iter()
-                .filter(|l| l.heading == h && l.speed == 0)
-                .map(|l| (l.period, if on { l.hs.on } else { l.hs.off }))
-                .filter(|p| p.1 < MAX_SHOWN_HS)
-                .map(|(t, hs)| (t, hs.min(20.0)))
-                .collect();
-            if !points.is_empty() {
-                lines.push(line(
-                    format!("{:.0}°", heading_deg(analysis, h)),
-                    points,
-                    h,
-                    false,
-                ));
+    let mut top: f64 = 0.0;
+    for s in 0..speeds {
+        for on in [false, true] {
+            let mut lines = Vec::new();
+            for h in 0..analysis.profile().headings().len() {
+                let points: Vec<(f64, f64)> = result
+                    .limiting
+                    .iter()
+                    .filter(|l| l.heading == h && l.speed == s)
+                    .map(|l| (l.period, if on { l.hs.on } else { l.hs.off }))
+                    .filter(|p| p.1 < MAX_SHOWN_HS)
+                    .map(|(t, hs)| (t, hs.min(PLOT_HS_CAP)))
+                    .collect();
+                top = points.iter().fold(top, |top, p| top.max(p.1));
+                if !points.is_empty() {
+                    lines.push(line(
+                        format!("{:.0}°", heading_deg(analysis, h)),
+                        points,
+                        h,
+                        false,
+                    ));
+                }
             }
+            panels.push(Panel {
+                y_label: format!(
+                    "Hs at {:.1} m/s, gyros {}, m",
+                    speed(analysis, s),
+                    if on { "on" } else { "off" }
+                ),
+                lines,
+                guides: vec![],
+                y_range: None,
+            });
         }
-        panels.push(Panel {
-            y_label: format!("limiting Hs gyros {}, m", if on { "on" } else { "off" }),
-            lines,
-            guides: vec![],
-            y_range: None,
-        });
+    }
+    let range = (0.0, if top > 0.0 { 1.05 * top } else { 1.0 });
+    for panel in &mut panels {
+        panel.y_range = Some(range);
     }
     Figure {
         title: format!(
-            "Limiting significant wave height at {:.1} m/s (capped at 20 m)",
-            speed(analysis, 0)
+            "Limiting significant wave height per heading, period and speed (capped at {PLOT_HS_CAP:.0} m)"
         ),
         x_label: period_axis(analysis.climate().period_kind()),
         panels,
         width: 900,
-        panel_height: 320,
+        // Two panels per speed: shorter ones keep three speeds' figure
+        // within a screen's scroll or two.
+        panel_height: if speeds > 1 { 260 } else { 320 },
     }
 }
 
@@ -1144,6 +1167,78 @@ mod tests {
         assert!(count(&map.panels[1]) < count(&map.panels[0]));
         let svg = map.to_svg().unwrap();
         assert!(svg.contains("gyros off") && svg.contains("Tp, s") && svg.contains("4.0°"));
+    }
+
+    #[test]
+    fn operability_limiting_hs_figure_and_table_cover_every_speed() {
+        let (analysis, _) = build(&built_in().unwrap()).unwrap();
+        let result = analysis.frequency_domain().unwrap();
+        let speeds = analysis.profile().speeds().len();
+        assert!(speeds > 1, "the built-in profile has several speeds");
+        let figure = limit_figure(&analysis, &result);
+        assert_eq!(figure.panels.len(), 2 * speeds);
+        let headings = analysis.profile().headings().len();
+        for (index, panel) in figure.panels.iter().enumerate() {
+            let (s, on) = (index / 2, index % 2 == 1);
+            let label = format!(
+                "{:.1} m/s, gyros {}",
+                speed(&analysis, s),
+                if on { "on" } else { "off" }
+            );
+            assert!(panel.y_label.contains(&label), "{}", panel.y_label);
+            // Each line is one heading's limits at this speed, read back
+            // from the result by heading label (those shown: finite ones).
+            for line in &panel.lines {
+                let h = (0..headings)
+                    .find(|&h| {
+                        line.label.as_deref()
+                            == Some(&*format!("{:.0}°", heading_deg(&analysis, h)))
+                    })
+                    .unwrap();
+                let expected: Vec<(f64, f64)> = result
+                    .limiting
+                    .iter()
+                    .filter(|l| l.heading == h && l.speed == s)
+                    .map(|l| (l.period, if on { l.hs.on } else { l.hs.off }))
+                    .filter(|p| p.1 < MAX_SHOWN_HS)
+                    .map(|(t, hs)| (t, hs.min(PLOT_HS_CAP)))
+                    .collect();
+                assert_eq!(line.points, expected);
+            }
+            // Beam seas roll the vessel at every speed: a line at least.
+            assert!(!panel.lines.is_empty());
+        }
+        // One y range for all panels, holding every point.
+        let range = figure.panels[0].y_range.unwrap();
+        for panel in &figure.panels {
+            assert_eq!(panel.y_range, Some(range));
+            for point in panel.lines.iter().flat_map(|l| &l.points) {
+                assert!(point.1 >= range.0 && point.1 <= range.1, "{point:?}");
+            }
+        }
+        let svg = figure.to_svg().unwrap();
+        let text = text_report(&analysis, &result, None, None, "stand-in");
+        for s in 0..speeds {
+            let at = format!("{:.1} m/s", speed(&analysis, s));
+            assert!(svg.contains(&format!("Hs at {at}, gyros on")), "{at}");
+            assert!(
+                text.contains(&format!("limiting Hs, m, off / on, at {at} ")),
+                "{text}"
+            );
+        }
+        // Each speed's table: a row per heading with a value per period.
+        let tables = text.split("limiting Hs, m, off / on, at ").skip(1);
+        assert_eq!(tables.clone().count(), speeds);
+        for table in tables {
+            let rows: Vec<&str> = table.lines().skip(2).take(headings).collect();
+            for row in rows {
+                assert_eq!(
+                    row.matches(" / ").count(),
+                    analysis.climate().periods().len(),
+                    "{row}"
+                );
+            }
+        }
     }
 
     #[test]
