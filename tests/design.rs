@@ -256,3 +256,200 @@ fn the_chosen_design_varies_little_over_optimiser_seeds() {
     assert!(spread(&reductions) < 0.03, "{reductions:?}");
     assert!(spread(&verified) < 0.03, "{verified:?}");
 }
+
+/// The Table 1 seas cut off at `cutoff` (rad/s), 256 components each.
+fn table1_seas_cut_at(cutoff: f64) -> Vec<gyrostab::design::DesignSea> {
+    presets::table1_seas()
+        .unwrap()
+        .into_iter()
+        .map(|sea| sea.resolution(256, cutoff).unwrap())
+        .collect()
+}
+
+/// The built-in case's settings on `vessel`, in `seas`, at `fidelity`,
+/// damping alone free, over `duration` seconds.
+fn problem_on(
+    vessel: &gyrostab::hydro::Vessel,
+    seas: Vec<gyrostab::design::DesignSea>,
+    fidelity: Fidelity,
+    duration: f64,
+) -> Result<StabiliserProblem, gyrostab::design::DesignError> {
+    StabiliserProblem::builder()
+        .vessel(vessel)
+        .frame_inertia(presets::JH750_FRAME_INERTIA)
+        .material(Material::steel(FIXED_ROTOR_ALLOWABLE_STRESS).unwrap())
+        .seas(seas)
+        .reference(presets::jh750_reference_design())
+        .installation(presets::jh750_installation().unwrap())
+        .drive(presets::jh750_drive().unwrap())
+        .precession_limit(PrecessionLimit::time_on_stops(0.02).unwrap())
+        .space(damping_only(20e3, 400e3))
+        .duration(duration)
+        .fidelity(fidelity)
+        .build()
+}
+
+/// The highest frequency of the BEM stand-in's database, rad/s.
+const BEM_HIGHEST_FREQUENCY: f64 = 6.0;
+
+#[test]
+fn a_design_study_on_a_bem_vessel_takes_its_database_in_the_frequency_domain() {
+    use gyrostab::hydro::presets::jh750_bem_stand_in;
+    use gyrostab::sim::WaveExcitationModel;
+    use gyrostab::sim::frequency::predict_vessel_in_sea;
+
+    let vessel = jh750_bem_stand_in();
+    // Table 1's first sea (Hs 2.5 m, T1 7 s) capsizes the BEM stand-in
+    // without gyros at 51 s (the build refuses that, as it should): a 1 m
+    // sea of that period instead, and Table 1's second.
+    let small = gyrostab::sea::PiersonMoskowitz::from_hs_t1(1.0, 7.0).unwrap();
+    let seas = vec![
+        gyrostab::design::DesignSea::new("small_7s", small)
+            .resolution(256, BEM_HIGHEST_FREQUENCY)
+            .unwrap(),
+        table1_seas_cut_at(BEM_HIGHEST_FREQUENCY).swap_remove(1),
+    ];
+    let problem = problem_on(&vessel, seas.clone(), Fidelity::FrequencyDomain, 150.0).unwrap();
+    let reference = presets::jh750_reference_design();
+    let assessment = problem.assess(&reference).unwrap();
+    let units = problem.units_for(&reference).unwrap();
+    for (sea, performance) in seas.iter().zip(&assessment.seas) {
+        // The simulation layer's own prediction for the vessel, database
+        // excitation and radiation memory included.
+        let expected = predict_vessel_in_sea(
+            &vessel,
+            &units,
+            sea.spectrum().as_ref(),
+            BEM_HIGHEST_FREQUENCY,
+            WaveExcitationModel::Automatic,
+        )
+        .unwrap();
+        approx::assert_relative_eq!(
+            performance.roll_std_off,
+            expected.off.roll_std,
+            max_relative = 1e-12
+        );
+        approx::assert_relative_eq!(
+            performance.roll_std_on,
+            expected.on.roll_std,
+            max_relative = 1e-12
+        );
+        // And not the slope model's moment: the hull's excitation is a
+        // different wave moment, by more than a few per cent here.
+        let slope = predict_vessel_in_sea(
+            &vessel,
+            &units,
+            sea.spectrum().as_ref(),
+            BEM_HIGHEST_FREQUENCY,
+            WaveExcitationModel::Slope,
+        )
+        .unwrap();
+        let difference = (slope.off.roll_std / expected.off.roll_std - 1.0).abs();
+        eprintln!("{}: slope/database {difference}", sea.name());
+        assert!(
+            difference > 0.05,
+            "{}: database {} rad vs slope {} rad",
+            sea.name(),
+            expected.off.roll_std,
+            slope.off.roll_std
+        );
+    }
+}
+
+#[test]
+fn a_design_study_on_a_bem_vessel_agrees_between_time_and_frequency_domains() {
+    use gyrostab::hydro::presets::jh750_bem_stand_in;
+
+    let vessel = jh750_bem_stand_in();
+    // Table 1's second sea's shape at Hs 0.5 m (σ_φ ≈ 1°, on the linear
+    // part of the GZ curve: at 4.5° the time domain rolls some 8 % more
+    // than the linearised model) on eight phase seeds, 1800 s each. At ζ = 0.02
+    // the roll is narrow-banded: its correlation time is some 1/(ζ ω_n) ≈
+    // 55 s, so one record holds ≈ 33 independent samples and its standard
+    // deviation scatters by ≈ 1/√(2·33) ≈ 12 %; the mean variance of eight
+    // by ≈ 4 %. The tolerance, 10 %, is some 2.5 of those.
+    let mild = gyrostab::sea::PiersonMoskowitz::from_hs_t1(0.5, 12.0).unwrap();
+    let sea = gyrostab::design::DesignSea::new("mild_12s", mild)
+        .resolution(256, BEM_HIGHEST_FREQUENCY)
+        .unwrap();
+    let seas: Vec<_> = (1..=8).map(|seed| sea.clone().seed(seed)).collect();
+    let reference = presets::jh750_reference_design();
+    let assess = |fidelity| {
+        problem_on(&vessel, seas.clone(), fidelity, 1800.0)
+            .unwrap()
+            .assess(&reference)
+            .unwrap()
+            .seas
+    };
+    let rms =
+        |values: Vec<f64>| (values.iter().map(|v| v * v).sum::<f64>() / values.len() as f64).sqrt();
+    let time = assess(Fidelity::TimeDomain);
+    let frequency = assess(Fidelity::FrequencyDomain);
+    let off_time = rms(time.iter().map(|s| s.roll_std_off).collect());
+    let on_time = rms(time.iter().map(|s| s.roll_std_on).collect());
+    // The spectrum's figure is the same on every seed.
+    let (off_frequency, on_frequency) = (frequency[0].roll_std_off, frequency[0].roll_std_on);
+    eprintln!(
+        "off: time {off_time} frequency {off_frequency}; on: time {on_time} frequency {on_frequency}"
+    );
+    approx::assert_relative_eq!(off_time, off_frequency, max_relative = 0.03);
+    approx::assert_relative_eq!(on_time, on_frequency, max_relative = 0.03);
+}
+
+#[test]
+fn a_design_study_on_a_vessel_without_database_runs_its_roll_model_bit_for_bit() {
+    use gyrostab::sim::{IrregularSea, Sea, Simulation};
+
+    let vessel = jh750_linear_stand_in();
+    let seas = presets::table1_seas().unwrap();
+    let problem = problem_on(&vessel, seas.clone(), Fidelity::TimeDomain, 150.0).unwrap();
+    let reference = presets::jh750_reference_design();
+    let run = problem.simulate(&reference, 0).unwrap();
+    let direct = Simulation::builder()
+        .roll_model(vessel.roll_model())
+        .sea(Sea::Irregular(IrregularSea {
+            spectrum: seas[0].spectrum().clone(),
+            seed: seas[0].phase_seed(),
+            components: seas[0].components(),
+            cutoff: seas[0].cutoff(),
+        }))
+        .duration(150.0)
+        .build()
+        .unwrap()
+        .with_units(problem.units_for(&reference).unwrap())
+        .unwrap()
+        .run()
+        .unwrap();
+    assert_eq!(run.series.roll, direct.series.roll);
+    assert_eq!(run.series.wave_moment, direct.series.wave_moment);
+}
+
+#[test]
+fn a_design_sea_above_the_vessels_database_is_refused_by_name() {
+    use gyrostab::design::DesignError;
+    use gyrostab::hydro::presets::jh750_bem_stand_in;
+
+    // The default cut-off, 8 rad/s, passes the database's 6 rad/s.
+    let error = problem_on(
+        &jh750_bem_stand_in(),
+        presets::table1_seas().unwrap(),
+        Fidelity::FrequencyDomain,
+        150.0,
+    )
+    .unwrap_err();
+    match &error {
+        DesignError::CutoffAboveDatabase {
+            sea,
+            cutoff,
+            highest,
+        } => {
+            assert_eq!(sea, presets::table1_seas().unwrap()[0].name());
+            assert_eq!(*cutoff, 8.0);
+            // The database's highest frequency, 2π over its shortest
+            // period, is 6 rad/s to its file's rounding.
+            approx::assert_relative_eq!(*highest, BEM_HIGHEST_FREQUENCY, max_relative = 1e-5);
+        }
+        other => panic!("expected CutoffAboveDatabase, got {other}"),
+    }
+    assert!(error.to_string().contains("cutoff = 8 rad/s"), "{error}");
+}

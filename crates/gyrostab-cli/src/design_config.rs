@@ -537,6 +537,7 @@ pub fn resolve(
     }
 
     let seas = resolve_seas(config.seas.as_deref(), natural_period).map_err(at)?;
+    let sea_names: Vec<String> = seas.iter().map(|sea| sea.name().to_owned()).collect();
 
     let speed_objective = match &config.objective {
         None => SpeedObjective::RotorSpeed,
@@ -610,6 +611,15 @@ pub fn resolve(
     let problem = builder.build().map_err(|error| match &error {
         DesignError::InvalidReference(_) => at(FieldError::new("reference", error.to_string())),
         DesignError::CapsizesWithoutGyros { .. } => at(FieldError::new("seas", error.to_string())),
+        // A sea reaching past the vessel's database: its own cut-off when
+        // the file lists the seas, the built-in seas' otherwise.
+        DesignError::CutoffAboveDatabase { sea, .. } => {
+            let key = match (&config.seas, sea_names.iter().position(|name| name == sea)) {
+                (Some(_), Some(index)) => format!("seas.{index}.cutoff_rad_s"),
+                _ => "seas".to_owned(),
+            };
+            at(FieldError::new(key, error.to_string()))
+        }
         // A unit the reference design and the frame make is out of range:
         // the frame's inertia if that is what the message names, else the
         // reference design's rotor, speed or damping.
@@ -888,6 +898,39 @@ mod tests {
         let linear = "[vessel]\npreset = \"jh750_linear_stand_in\"\n".to_owned();
         let source = DesignSource::parse(None, linear).unwrap();
         assert!(resolve(&source, Fidelity::FrequencyDomain).is_ok());
+    }
+
+    #[test]
+    fn a_bem_vessel_needs_design_seas_within_its_database() {
+        // The built-in seas are cut off at 8 rad/s, the BEM stand-in's
+        // database ends at 6.
+        let text = "[vessel]\npreset = \"jh750_bem_stand_in\"\n".to_owned();
+        let source = DesignSource::parse(None, text).unwrap();
+        let error = resolve(&source, Fidelity::FrequencyDomain).unwrap_err();
+        assert_eq!(error.field.as_deref(), Some("seas"), "{error}");
+        assert!(
+            error.message.contains("cutoff = 8 rad/s") && error.message.contains("database"),
+            "{error}"
+        );
+        let sea = "[[seas]]\nkind = \"bretschneider\"\nsignificant_height_m = 0.5\n\
+                   peak_period_s = 12\n";
+        let text = format!(
+            "[vessel]\npreset = \"jh750_bem_stand_in\"\n{sea}cutoff_rad_s = 6.5\n{sea}cutoff_rad_s = 6\n"
+        );
+        let source = DesignSource::parse(None, text).unwrap();
+        let error = resolve(&source, Fidelity::FrequencyDomain).unwrap_err();
+        assert_eq!(
+            error.field.as_deref(),
+            Some("seas.0.cutoff_rad_s"),
+            "{error}"
+        );
+        let text = format!("[vessel]\npreset = \"jh750_bem_stand_in\"\n{sea}cutoff_rad_s = 6\n");
+        let case = resolve(
+            &DesignSource::parse(None, text).unwrap(),
+            Fidelity::FrequencyDomain,
+        )
+        .unwrap();
+        assert!(case.problem.vessel().hydrodynamics().is_some());
     }
 
     #[test]

@@ -45,6 +45,19 @@ pub enum DesignError {
         /// Time of the capsize, s.
         time: f64,
     },
+    /// A design sea reaching above the highest frequency of the vessel's
+    /// hydrodynamic database: the hull's excitation is not known there.
+    #[error(
+        "design sea `{sea}`: cutoff = {cutoff} rad/s is above the highest frequency of the vessel's hydrodynamic database, {highest} rad/s (the hull's excitation is not known above it); set the sea's cutoff at most that"
+    )]
+    CutoffAboveDatabase {
+        /// The sea's name.
+        sea: String,
+        /// The sea's cut-off, rad/s.
+        cutoff: f64,
+        /// The database's highest frequency, rad/s.
+        highest: f64,
+    },
     /// No feasible design was found within the budget.
     #[error(
         "no design met every constraint within the budget (least total violation {violation}); widen the bounds or relax the limits"

@@ -5,7 +5,9 @@
 use gyrostab_bfo::{Bounds, Problem};
 use gyrostab_gyro::{GyroUnit, Rotor};
 use gyrostab_hydro::{RollModel, Vessel};
-use gyrostab_sim::frequency::FrequencyResponse;
+use gyrostab_sim::frequency::{
+    CUTOFF_SLACK, FrequencyResponse, HullMomentSpectrum, ResponseStatistics,
+};
 use gyrostab_sim::{Ensemble, LANES, RunResult, Sea, SimError, Simulation, Unit, shared_unit};
 
 use crate::assessment::{Assessment, Constraint, RotorProperties, SeaPerformance};
@@ -26,6 +28,9 @@ pub enum Fidelity {
     /// The linearised model's roll standard deviation in each sea's
     /// spectrum ([`FrequencyResponse`]): some thirty times cheaper, blind
     /// to the stops — fast screening, to be checked in the time domain.
+    /// A vessel with a hydrodynamic database brings A44(ω) and B44(ω)
+    /// (its radiation memory) and its excitation X44(ω, β) at beam seas,
+    /// as [`gyrostab_sim::frequency::predict_vessel_in_sea`] takes them.
     FrequencyDomain,
 }
 
@@ -66,6 +71,14 @@ pub const DEFAULT_ALLOWABLE_STRESS: f64 = 180e6;
 /// - Mass, spin inertia, h0 and J come from the rotor's geometry
 ///   ([`Rotor`]), never set by hand: J is the rotor's transverse inertia
 ///   plus the frame's.
+/// - The vessel goes into every run whole, as
+///   [`Simulation::builder`]`().vessel(..)` takes it: a vessel with a
+///   hydrodynamic database (e.g.
+///   `gyrostab_hydro::presets::jh750_bem_stand_in`) keeps its radiation
+///   memory (A44(ω), B44(ω)) and its wave excitation X44(ω, β), in both
+///   fidelities. The design seas are long-crested beam seas (β = 90°),
+///   the heading the simulation layer gives a database's excitation; each
+///   sea's cut-off must lie within the database's frequencies.
 ///
 /// ```no_run
 /// use gyrostab_design::{DesignSea, DesignSpace, Fidelity, StabiliserProblem, Variable, presets};
@@ -92,6 +105,9 @@ pub const DEFAULT_ALLOWABLE_STRESS: f64 = 180e6;
 /// ```
 #[derive(Debug, Clone)]
 pub struct StabiliserProblem {
+    /// The vessel, its hydrodynamic database (if any) included.
+    vessel: Vessel,
+    /// The vessel's roll model (its radiation memory included).
     roll: RollModel,
     displacement_mass: f64,
     units: usize,
@@ -191,7 +207,10 @@ impl Default for StabiliserProblemBuilder {
 }
 
 impl StabiliserProblemBuilder {
-    /// The vessel (required).
+    /// The vessel (required), with its hydrodynamic database if it has
+    /// one: its radiation memory and its excitation transfer function (at
+    /// beam seas) then act in both fidelities, as in the simulation
+    /// layer's runs of the vessel.
     pub fn vessel(mut self, vessel: &Vessel) -> Self {
         self.vessel = Some(vessel.clone());
         self
@@ -332,8 +351,9 @@ impl StabiliserProblemBuilder {
     /// [`DesignError::InvalidSetting`] naming a missing or bad setting,
     /// [`DesignError::NoDesignSea`], [`DesignError::InvalidReference`] if
     /// the reference is not a rotor, [`DesignError::CapsizesWithoutGyros`],
-    /// and the simulation layer's errors (a step too large for the
-    /// reference units, a bad sea).
+    /// [`DesignError::CutoffAboveDatabase`] for a sea reaching above the
+    /// vessel's hydrodynamic database, and the simulation layer's errors
+    /// (a step too large for the reference units, a bad sea).
     pub fn build(self) -> Result<StabiliserProblem> {
         let missing = |field| DesignError::InvalidSetting {
             field,
@@ -376,6 +396,22 @@ impl StabiliserProblemBuilder {
         }
         let duration = positive("duration", self.duration)?;
         let step = positive("step", self.step)?;
+        // The hull's excitation is known up to the database's highest
+        // frequency (the simulation layer refuses a record reaching past
+        // it): name the sea here rather than leave a bare `cutoff`.
+        if let Some(highest) = database_highest_frequency(&vessel) {
+            if let Some(sea) = self
+                .seas
+                .iter()
+                .find(|sea| sea.cutoff() > highest * (1.0 + CUTOFF_SLACK))
+            {
+                return Err(DesignError::CutoffAboveDatabase {
+                    sea: sea.name().to_owned(),
+                    cutoff: sea.cutoff(),
+                    highest,
+                });
+            }
+        }
         let roll = vessel.roll_model();
         let envelope_cutoff = match self.envelope_cutoff {
             Some(cutoff) => positive("envelope_cutoff", cutoff)?,
@@ -392,8 +428,9 @@ impl StabiliserProblemBuilder {
 
         let total_weight: f64 = self.seas.iter().map(DesignSea::occurrence_weight).sum();
         let mut problem = StabiliserProblem {
-            roll,
             displacement_mass: vessel.displacement_mass(),
+            vessel,
+            roll,
             units: self.units,
             frame_inertia,
             max_precession,
@@ -419,8 +456,12 @@ impl StabiliserProblemBuilder {
             problem.speed_measure(&reference_rotor, reference.spin_rate);
         let reference_units = problem.units_of(&reference, &reference_rotor)?;
         for sea in self.seas {
+            // The vessel whole (not its roll model alone, which would take
+            // the slope model's wave moment): with a database, its
+            // excitation at beam seas; without, exactly the roll model's
+            // run.
             let simulation = Simulation::builder()
-                .roll_model(roll)
+                .vessel(&problem.vessel)
                 .sea(Sea::Irregular(gyrostab_sim::IrregularSea {
                     spectrum: sea.spectrum().clone(),
                     seed: sea.phase_seed(),
@@ -438,9 +479,7 @@ impl StabiliserProblemBuilder {
                     time: capsize.time,
                 });
             }
-            let off_std_frequency = FrequencyResponse::without_gyros(&roll)?
-                .in_sea(sea.spectrum().as_ref(), sea.cutoff())?
-                .roll_std;
+            let off_std_frequency = problem.frequency_statistics(&sea, &[])?.roll_std;
             let on = simulation.run()?;
             let torque: Vec<f64> = on.series.total_torque.iter().map(|t| t.roll).collect();
             let interval = simulation.output_interval();
@@ -524,6 +563,11 @@ impl StabiliserProblem {
     /// Number of units.
     pub fn unit_count(&self) -> usize {
         self.units
+    }
+
+    /// The vessel, its hydrodynamic database (if any) included.
+    pub fn vessel(&self) -> &Vessel {
+        &self.vessel
     }
 
     /// The vessel's displacement, kg.
@@ -643,9 +687,12 @@ impl StabiliserProblem {
                 // the one it is alone, to round-off). With fewer, lanes
                 // would sit empty: the lanes run no faster per run than
                 // the one-run path yet (docs/benchmarks.md), so the seas
-                // run one by one. The choice depends only on the problem,
-                // so a design's figures do not depend on what else runs.
-                let runs: Vec<_> = if simulations.len() >= LANES {
+                // run one by one. A vessel with a radiation memory never
+                // goes in lanes (their state holds no memory states): its
+                // seas run one by one too. The choice depends only on the
+                // problem, so a design's figures do not depend on what
+                // else runs.
+                let runs: Vec<_> = if simulations.len() >= LANES && self.roll.memory().is_none() {
                     Ensemble::new().run(&simulations)
                 } else {
                     simulations
@@ -768,7 +815,7 @@ impl StabiliserProblem {
             }) => {
                 let divisions = (step / largest_safe_step).ceil().max(2.0);
                 Simulation::builder()
-                    .roll_model(self.roll)
+                    .vessel(&self.vessel)
                     .sea(case.simulation.sea().clone())
                     .duration(self.duration)
                     .rk4(step / divisions)
@@ -821,9 +868,31 @@ impl StabiliserProblem {
         })
     }
 
+    /// The linearised roll in `sea` with `units` (none: gyros off). The
+    /// wave moment is the database's X44(ω, 90°) when the vessel has one,
+    /// |X44|² S_ζ below the sea's cut-off, as the time domain's record
+    /// takes it; the slope model's Δ·GM·r·α otherwise. The radiation
+    /// memory is in the roll model either way.
+    fn frequency_statistics(&self, sea: &DesignSea, units: &[Unit]) -> Result<ResponseStatistics> {
+        let response = if units.is_empty() {
+            FrequencyResponse::without_gyros(&self.roll)?
+        } else {
+            FrequencyResponse::new(&self.roll, units)?
+        };
+        let elevation = sea.spectrum().as_ref();
+        Ok(match database_excitation(&self.vessel) {
+            None => response.in_sea(elevation, sea.cutoff())?,
+            Some(excitation) => response.in_moment_spectrum(&HullMomentSpectrum::new(
+                elevation,
+                excitation,
+                BEAM_SEAS,
+                sea.cutoff(),
+            )?)?,
+        })
+    }
+
     fn frequency_domain(&self, case: &SeaCase, units: &[Unit]) -> Result<SeaPerformance> {
-        let statistics = FrequencyResponse::new(&self.roll, units)?
-            .in_sea(case.sea.spectrum().as_ref(), case.sea.cutoff())?;
+        let statistics = self.frequency_statistics(&case.sea, units)?;
         let mut max_precession: f64 = 0.0;
         let mut time_on_stops: f64 = 0.0;
         for (&sigma, &rate) in statistics
@@ -1035,6 +1104,21 @@ impl ConstraintKind {
             Self::EnvelopeGrowth => "envelope_growth",
         }
     }
+}
+
+/// The WAMIT heading of the design seas, rad: beam seas from starboard,
+/// the heading `Simulation::builder().vessel(..)` gives a database's
+/// excitation (a design sea has no heading of its own).
+const BEAM_SEAS: f64 = std::f64::consts::FRAC_PI_2;
+
+/// The vessel's excitation database, if it has one.
+fn database_excitation(vessel: &Vessel) -> Option<&gyrostab_hydro::ExcitationCoefficients> {
+    vessel.hydrodynamics().and_then(|h| h.excitation())
+}
+
+/// The highest frequency of the vessel's excitation database, rad/s.
+fn database_highest_frequency(vessel: &Vessel) -> Option<f64> {
+    database_excitation(vessel).and_then(|excitation| excitation.frequencies().last().copied())
 }
 
 /// The bounds on the weighted reduction, if set, must be finite fractions
