@@ -273,7 +273,10 @@ fn frequency_of(table: &Table<'_>, line: usize, period: f64) -> Result<f64> {
         } else {
             Err(table.error(
                 line,
-                format!("period {} s is too short: ω = 2π/PER is not finite", shown(period)),
+                format!(
+                    "period {} s is too short: ω = 2π/PER is not finite",
+                    shown(period)
+                ),
             ))
         }
     } else {
@@ -493,7 +496,10 @@ pub fn parse_excitation(
         if !(-180.0..=360.0).contains(&beta_deg) {
             return Err(table.error(
                 line,
-                format!("heading BETA = {}° is outside [−180°, 360°]", shown(beta_deg)),
+                format!(
+                    "heading BETA = {}° is outside [−180°, 360°]",
+                    shown(beta_deg)
+                ),
             ));
         }
         let mode = table.mode(line, numbers[2], "I")?;
@@ -524,8 +530,7 @@ pub fn parse_excitation(
             table.scaled(line, "Im X", imaginary, scale)?,
         );
         let entry = by_frequency.entry(omega.to_bits()).or_default();
-        if let Some((_, previous)) = entry.insert(index, (value, line))
-        {
+        if let Some((_, previous)) = entry.insert(index, (value, line)) {
             return Err(table.error(
                 line,
                 format!(
