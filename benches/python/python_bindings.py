@@ -12,12 +12,16 @@ in the same sitting.
    seeds (gyros off and on); the Rust side is the criterion bench
    benches/benches/python_batch.rs (same simulations), run just before.
 
-Usage: python python_bindings.py [bfo|batch|all] [repeats]
+Usage: python python_bindings.py [bfo|batch|all|run_many] [repeats]
+(run_many: gyrostab.run_many alone, appended to the results' list
+"run_many_interleaved", for a sitting that alternates it with the Rust
+bench: see docs/benchmarks.md)
 (needs gyrostab and, for the peer, pymoo; writes results/python_bindings.json)
 """
 
 import json
 import math
+import os
 import platform
 import statistics
 import sys
@@ -93,13 +97,28 @@ def bfo(repeats):
     return row
 
 
-def batch(repeats):
-    base = gs.Simulation(
+def batch_simulation():
+    return gs.Simulation(
         vessel=gs.Vessel.preset("jh750_stand_in"),
         gyros=gs.DoubleGyro.preset("jh750_stand_in_pair"),
         sea=gs.Sea.irregular(gs.Spectrum.wmo_sea_state(3), seed=0, components=256, cutoff=8.0),
         duration=60.0,
     )
+
+
+def run_many(repeats):
+    """run_many alone, for a sitting that interleaves it with the Rust bench
+    (the first call, which starts the thread pool, is not timed)."""
+    simulations = [batch_simulation().with_seed(s) for s in range(1_000)]
+    gs.run_many(simulations[:4])
+    row, metrics = timed(lambda _: gs.run_many(simulations), repeats)
+    row["runs"] = len(metrics)
+    row["load_average"] = os.getloadavg()
+    return row
+
+
+def batch(repeats):
+    base = batch_simulation()
     simulations = [base.with_seed(s) for s in range(1_000)]
     run_many, metrics = timed(lambda _: gs.run_many(simulations), repeats)
     monte_carlo, summary = timed(lambda _: base.monte_carlo(range(1_000)), repeats)
@@ -130,6 +149,9 @@ def main():
     if what in ("batch", "all"):
         results["batch"] = batch(repeats)
         print(json.dumps(results["batch"], indent=1))
+    if what == "run_many":
+        results.setdefault("run_many_interleaved", []).append(run_many(repeats))
+        print(json.dumps(results["run_many_interleaved"][-1], indent=1))
     out.write_text(json.dumps(results, indent=1))
 
 

@@ -11,6 +11,7 @@ use gyrostab::bfo::{
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
+use crate::arg;
 use crate::error::{bad_argument, to_py};
 
 /// A Rust test problem (ZDT, DTLZ), evaluated without calling Python.
@@ -30,7 +31,7 @@ impl TestProblem {
     /// ZDT1 with ``variables`` variables (default 30) on [0, 1].
     #[staticmethod]
     #[pyo3(signature = (variables = 30))]
-    fn zdt1(variables: usize) -> PyResult<Self> {
+    fn zdt1(#[pyo3(from_py_with = arg::variables)] variables: usize) -> PyResult<Self> {
         Ok(Self {
             inner: Box::new(Zdt::zdt1(variables).map_err(to_py)?),
             name: format!("TestProblem.zdt1({variables})"),
@@ -39,7 +40,7 @@ impl TestProblem {
     /// ZDT2 with ``variables`` variables (default 30) on [0, 1].
     #[staticmethod]
     #[pyo3(signature = (variables = 30))]
-    fn zdt2(variables: usize) -> PyResult<Self> {
+    fn zdt2(#[pyo3(from_py_with = arg::variables)] variables: usize) -> PyResult<Self> {
         Ok(Self {
             inner: Box::new(Zdt::zdt2(variables).map_err(to_py)?),
             name: format!("TestProblem.zdt2({variables})"),
@@ -48,7 +49,7 @@ impl TestProblem {
     /// ZDT3 with ``variables`` variables (default 30) on [0, 1].
     #[staticmethod]
     #[pyo3(signature = (variables = 30))]
-    fn zdt3(variables: usize) -> PyResult<Self> {
+    fn zdt3(#[pyo3(from_py_with = arg::variables)] variables: usize) -> PyResult<Self> {
         Ok(Self {
             inner: Box::new(Zdt::zdt3(variables).map_err(to_py)?),
             name: format!("TestProblem.zdt3({variables})"),
@@ -57,7 +58,10 @@ impl TestProblem {
     /// DTLZ2 with ``objectives`` objectives and ``variables`` variables.
     #[staticmethod]
     #[pyo3(signature = (objectives = 3, variables = 12))]
-    fn dtlz2(objectives: usize, variables: usize) -> PyResult<Self> {
+    fn dtlz2(
+        #[pyo3(from_py_with = arg::objectives)] objectives: usize,
+        #[pyo3(from_py_with = arg::variables)] variables: usize,
+    ) -> PyResult<Self> {
         Ok(Self {
             inner: Box::new(Dtlz::dtlz2(objectives, variables).map_err(to_py)?),
             name: format!("TestProblem.dtlz2({objectives}, {variables})"),
@@ -87,7 +91,7 @@ impl TestProblem {
     fn evaluate<'py>(
         &self,
         py: Python<'py>,
-        x: PyReadonlyArray1<'py, f64>,
+        #[pyo3(from_py_with = arg::x)] x: PyReadonlyArray1<'py, f64>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let x = crate::sea::finite_slice("x", &x)?;
         if x.len() != self.inner.dimension() {
@@ -361,13 +365,13 @@ fn matrix(py: Python<'_>, rows: Vec<Vec<f64>>, columns: usize) -> PyResult<Py<Py
 fn minimize(
     py: Python<'_>,
     objective: &Bound<'_, PyAny>,
-    lower: Option<PyReadonlyArray1<'_, f64>>,
-    upper: Option<PyReadonlyArray1<'_, f64>>,
-    seed: u64,
-    max_evaluations: Option<usize>,
-    population: Option<usize>,
-    constraints: usize,
-    target: Option<f64>,
+    #[pyo3(from_py_with = arg::lower)] lower: Option<PyReadonlyArray1<'_, f64>>,
+    #[pyo3(from_py_with = arg::upper)] upper: Option<PyReadonlyArray1<'_, f64>>,
+    #[pyo3(from_py_with = arg::seed)] seed: u64,
+    #[pyo3(from_py_with = arg::max_evaluations)] max_evaluations: Option<usize>,
+    #[pyo3(from_py_with = arg::population)] population: Option<usize>,
+    #[pyo3(from_py_with = arg::constraints)] constraints: usize,
+    #[pyo3(from_py_with = arg::target)] target: Option<f64>,
 ) -> PyResult<BfoResult> {
     let objective = Objective::of(objective, lower, upper, 1, constraints)?;
     let mut settings = Bfo::builder();
@@ -418,14 +422,14 @@ fn minimize(
 fn pareto_minimize(
     py: Python<'_>,
     objective: &Bound<'_, PyAny>,
-    lower: Option<PyReadonlyArray1<'_, f64>>,
-    upper: Option<PyReadonlyArray1<'_, f64>>,
-    seed: u64,
-    objectives: usize,
-    max_evaluations: Option<usize>,
-    population: Option<usize>,
-    archive_capacity: Option<usize>,
-    constraints: usize,
+    #[pyo3(from_py_with = arg::lower)] lower: Option<PyReadonlyArray1<'_, f64>>,
+    #[pyo3(from_py_with = arg::upper)] upper: Option<PyReadonlyArray1<'_, f64>>,
+    #[pyo3(from_py_with = arg::seed)] seed: u64,
+    #[pyo3(from_py_with = arg::objectives)] objectives: usize,
+    #[pyo3(from_py_with = arg::max_evaluations)] max_evaluations: Option<usize>,
+    #[pyo3(from_py_with = arg::population)] population: Option<usize>,
+    #[pyo3(from_py_with = arg::archive_capacity)] archive_capacity: Option<usize>,
+    #[pyo3(from_py_with = arg::constraints)] constraints: usize,
 ) -> PyResult<ParetoResult> {
     if objectives == 0 {
         return Err(bad_argument("objectives", "must be at least 1"));
@@ -473,7 +477,10 @@ fn pareto_minimize(
 /// >>> gs.hypervolume(np.array([[0.0, 1.0], [1.0, 0.0]]), [2.0, 2.0])
 /// 3.0
 #[pyfunction]
-fn hypervolume(points: PyReadonlyArray2<'_, f64>, reference: Vec<f64>) -> PyResult<f64> {
+fn hypervolume(
+    #[pyo3(from_py_with = arg::points)] points: PyReadonlyArray2<'_, f64>,
+    #[pyo3(from_py_with = arg::reference)] reference: Vec<f64>,
+) -> PyResult<f64> {
     let points = points.as_array();
     let rows: Vec<Vec<f64>> = points.rows().into_iter().map(|r| r.to_vec()).collect();
     gyrostab::bfo::metrics::hypervolume(&rows, &reference).map_err(to_py)

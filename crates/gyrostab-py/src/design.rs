@@ -8,6 +8,7 @@ use gyrostab::design::{
 };
 use pyo3::prelude::*;
 
+use crate::arg;
 use crate::error::{bad_argument, to_py};
 use crate::sea::Spectrum;
 use crate::vessel::Vessel;
@@ -118,10 +119,10 @@ impl DesignProblem {
     #[pyo3(signature = (vessel, *, seas = None, fidelity = "time_domain", max_time_on_stops = None))]
     fn py_new(
         py: Python<'_>,
-        vessel: &Vessel,
-        seas: Option<Vec<(String, PyRef<'_, Spectrum>)>>,
-        fidelity: &str,
-        max_time_on_stops: Option<f64>,
+        #[pyo3(from_py_with = arg::vessel)] vessel: PyRef<'_, Vessel>,
+        #[pyo3(from_py_with = arg::seas)] seas: Option<Vec<(String, PyRef<'_, Spectrum>)>>,
+        #[pyo3(from_py_with = arg::fidelity)] fidelity: &'static str,
+        #[pyo3(from_py_with = arg::max_time_on_stops)] max_time_on_stops: Option<f64>,
     ) -> PyResult<Self> {
         let fidelity = match fidelity {
             "time_domain" => Fidelity::TimeDomain,
@@ -172,10 +173,10 @@ impl DesignProblem {
     fn size(
         &self,
         py: Python<'_>,
-        target: f64,
-        evaluations: Option<usize>,
-        population: Option<usize>,
-        seed: Option<u64>,
+        #[pyo3(from_py_with = arg::target)] target: f64,
+        #[pyo3(from_py_with = arg::evaluations)] evaluations: Option<usize>,
+        #[pyo3(from_py_with = arg::population)] population: Option<usize>,
+        #[pyo3(from_py_with = arg::seed)] seed: Option<u64>,
     ) -> PyResult<Sizing> {
         let defaults = SizingSettings::default();
         let settings = SizingSettings {

@@ -4,6 +4,7 @@
 use gyrostab::gyro::{self, DoubleGyro as RustPair, GyroUnit as RustUnit, Mounting, SpinSense};
 use pyo3::prelude::*;
 
+use crate::arg;
 use crate::error::{at_most_one, bad_argument, to_py};
 
 /// One gyroscopic stabiliser unit: a spinning rotor in a gimbal that
@@ -59,17 +60,17 @@ impl GyroUnit {
     ))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
-        gimbal_inertia: f64,
-        angular_momentum: Option<f64>,
-        spin_inertia: Option<f64>,
-        spin_rate: Option<f64>,
-        damping: f64,
-        quadratic_damping: f64,
-        spring: f64,
-        pendulum_moment: f64,
-        max_precession: Option<f64>,
-        mounting: &str,
-        spin_sense: &str,
+        #[pyo3(from_py_with = arg::gimbal_inertia)] gimbal_inertia: f64,
+        #[pyo3(from_py_with = arg::angular_momentum)] angular_momentum: Option<f64>,
+        #[pyo3(from_py_with = arg::spin_inertia)] spin_inertia: Option<f64>,
+        #[pyo3(from_py_with = arg::spin_rate)] spin_rate: Option<f64>,
+        #[pyo3(from_py_with = arg::damping)] damping: f64,
+        #[pyo3(from_py_with = arg::quadratic_damping)] quadratic_damping: f64,
+        #[pyo3(from_py_with = arg::spring)] spring: f64,
+        #[pyo3(from_py_with = arg::pendulum_moment)] pendulum_moment: f64,
+        #[pyo3(from_py_with = arg::max_precession)] max_precession: Option<f64>,
+        #[pyo3(from_py_with = arg::mounting)] mounting: &'static str,
+        #[pyo3(from_py_with = arg::spin_sense)] spin_sense: &'static str,
     ) -> PyResult<Self> {
         at_most_one(
             &["angular_momentum", "spin_inertia"],
@@ -126,7 +127,7 @@ impl GyroUnit {
     /// A built-in unit by name: ``"jh750_stand_in_unit"``,
     /// ``"townsend_shenoi_flywheel"``, ``"seebar_flywheel"``.
     #[staticmethod]
-    fn preset(name: &str) -> PyResult<Self> {
+    fn preset(#[pyo3(from_py_with = arg::name)] name: String) -> PyResult<Self> {
         let (_, make) = UNIT_PRESETS
             .iter()
             .find(|(n, _)| *n == name)
@@ -149,7 +150,7 @@ impl GyroUnit {
     }
 
     /// The same unit with another linear damping C, N m s/rad.
-    fn with_damping(&self, damping: f64) -> PyResult<Self> {
+    fn with_damping(&self, #[pyo3(from_py_with = arg::damping)] damping: f64) -> PyResult<Self> {
         Ok(Self {
             inner: self.inner.with_damping(damping).map_err(to_py)?,
         })
@@ -237,7 +238,7 @@ const PAIR_PRESETS: [Preset<RustPair>; 1] =
 impl DoubleGyro {
     /// The pair of ``unit`` and its counter-rotating twin.
     #[new]
-    fn py_new(unit: &GyroUnit) -> Self {
+    fn py_new(#[pyo3(from_py_with = arg::unit)] unit: PyRef<'_, GyroUnit>) -> Self {
         Self {
             inner: RustPair::new(unit.inner),
         }
@@ -245,7 +246,7 @@ impl DoubleGyro {
 
     /// A built-in pair by name: ``"jh750_stand_in_pair"``.
     #[staticmethod]
-    fn preset(name: &str) -> PyResult<Self> {
+    fn preset(#[pyo3(from_py_with = arg::name)] name: String) -> PyResult<Self> {
         let (_, make) = PAIR_PRESETS
             .iter()
             .find(|(n, _)| *n == name)

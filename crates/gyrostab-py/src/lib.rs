@@ -9,6 +9,7 @@
 
 use pyo3::prelude::*;
 
+mod arg;
 mod bfo;
 mod design;
 mod error;

@@ -11,6 +11,7 @@ use gyrostab::sim::{Sea as RustSea, SharedSpectrum};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 
+use crate::arg;
 use crate::error::{all_finite, at_most_one, bad_argument, finite, to_py};
 
 /// A float array handed to Python.
@@ -151,9 +152,9 @@ impl Spectrum {
     #[staticmethod]
     #[pyo3(signature = (significant_wave_height, peak_period, peak_enhancement = 3.3))]
     fn jonswap(
-        significant_wave_height: f64,
-        peak_period: f64,
-        peak_enhancement: f64,
+        #[pyo3(from_py_with = arg::significant_wave_height)] significant_wave_height: f64,
+        #[pyo3(from_py_with = arg::peak_period)] peak_period: f64,
+        #[pyo3(from_py_with = arg::peak_enhancement)] peak_enhancement: f64,
     ) -> PyResult<Self> {
         let spectrum =
             Jonswap::new(significant_wave_height, peak_period, peak_enhancement).map_err(to_py)?;
@@ -176,10 +177,10 @@ impl Spectrum {
     #[staticmethod]
     #[pyo3(signature = (significant_wave_height, *, peak_period = None, mean_period = None, zero_crossing_period = None))]
     fn pierson_moskowitz(
-        significant_wave_height: f64,
-        peak_period: Option<f64>,
-        mean_period: Option<f64>,
-        zero_crossing_period: Option<f64>,
+        #[pyo3(from_py_with = arg::significant_wave_height)] significant_wave_height: f64,
+        #[pyo3(from_py_with = arg::peak_period)] peak_period: Option<f64>,
+        #[pyo3(from_py_with = arg::mean_period)] mean_period: Option<f64>,
+        #[pyo3(from_py_with = arg::zero_crossing_period)] zero_crossing_period: Option<f64>,
     ) -> PyResult<Self> {
         let names = ["peak_period", "mean_period", "zero_crossing_period"];
         at_most_one(
@@ -210,7 +211,10 @@ impl Spectrum {
     /// The ITTC 1978 two-parameter spectrum from the significant wave height
     /// (m) and mean period T1 (s).
     #[staticmethod]
-    fn ittc_1978(significant_wave_height: f64, mean_period: f64) -> PyResult<Self> {
+    fn ittc_1978(
+        #[pyo3(from_py_with = arg::significant_wave_height)] significant_wave_height: f64,
+        #[pyo3(from_py_with = arg::mean_period)] mean_period: f64,
+    ) -> PyResult<Self> {
         Ok(Self::new(
             PiersonMoskowitz::ittc_1978(significant_wave_height, mean_period).map_err(to_py)?,
             format!(
@@ -226,7 +230,7 @@ impl Spectrum {
     /// >>> round(gs.Spectrum.wmo_sea_state(3).moments().significant_wave_height, 2)
     /// 0.82
     #[staticmethod]
-    fn wmo_sea_state(code: u8) -> PyResult<Self> {
+    fn wmo_sea_state(#[pyo3(from_py_with = arg::code)] code: u8) -> PyResult<Self> {
         let state = WmoSeaState::from_code(code).map_err(to_py)?;
         Ok(Self::new(
             state.spectrum().map_err(to_py)?,
@@ -244,8 +248,8 @@ impl Spectrum {
     /// True
     #[staticmethod]
     fn tabulated(
-        omega: PyReadonlyArray1<'_, f64>,
-        density: PyReadonlyArray1<'_, f64>,
+        #[pyo3(from_py_with = arg::omega)] omega: PyReadonlyArray1<'_, f64>,
+        #[pyo3(from_py_with = arg::density)] density: PyReadonlyArray1<'_, f64>,
     ) -> PyResult<Self> {
         let points = pairs("omega", &omega, "density", &density)?;
         Ok(Self::new(
@@ -259,8 +263,8 @@ impl Spectrum {
     /// (m²/Hz), converted to rad/s.
     #[staticmethod]
     fn from_hz(
-        frequency_hz: PyReadonlyArray1<'_, f64>,
-        density_hz: PyReadonlyArray1<'_, f64>,
+        #[pyo3(from_py_with = arg::frequency_hz)] frequency_hz: PyReadonlyArray1<'_, f64>,
+        #[pyo3(from_py_with = arg::density_hz)] density_hz: PyReadonlyArray1<'_, f64>,
     ) -> PyResult<Self> {
         let points = pairs("frequency_hz", &frequency_hz, "density_hz", &density_hz)?;
         Ok(Self::new(
@@ -270,7 +274,11 @@ impl Spectrum {
     }
 
     /// S(ω), m² s/rad, at one frequency or an array of them (rad/s).
-    fn density<'py>(&self, py: Python<'py>, omega: FloatOrArray<'py>) -> PyResult<Py<PyAny>> {
+    fn density<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = arg::omega)] omega: FloatOrArray<'py>,
+    ) -> PyResult<Py<PyAny>> {
         Ok(match omega {
             FloatOrArray::Float(w) => self.inner.density(w).into_pyobject(py)?.into_any().unbind(),
             FloatOrArray::Array(w) => {
@@ -289,9 +297,9 @@ impl Spectrum {
     fn moment(
         &self,
         py: Python<'_>,
-        order: i32,
-        low: Option<f64>,
-        high: Option<f64>,
+        #[pyo3(from_py_with = arg::order)] order: i32,
+        #[pyo3(from_py_with = arg::low)] low: Option<f64>,
+        #[pyo3(from_py_with = arg::high)] high: Option<f64>,
     ) -> PyResult<f64> {
         let range = band(low, high)?;
         let inner = self.inner.clone();
@@ -304,8 +312,8 @@ impl Spectrum {
     fn moments(
         &self,
         py: Python<'_>,
-        low: Option<f64>,
-        high: Option<f64>,
+        #[pyo3(from_py_with = arg::low)] low: Option<f64>,
+        #[pyo3(from_py_with = arg::high)] high: Option<f64>,
     ) -> PyResult<SpectralMoments> {
         let range = band(low, high)?;
         let inner = self.inner.clone();
@@ -317,7 +325,11 @@ impl Spectrum {
     /// The root-mean-square wave slope (rad) of the deep-water slope
     /// spectrum ω⁴/g² S(ω) cut off at ``cutoff`` rad/s (its variance grows
     /// without bound with the cut-off: it is always explicit).
-    fn rms_slope(&self, py: Python<'_>, cutoff: f64) -> PyResult<f64> {
+    fn rms_slope(
+        &self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = arg::cutoff)] cutoff: f64,
+    ) -> PyResult<f64> {
         let inner = self.inner.clone();
         py.detach(move || SlopeSpectrum::new(inner, cutoff)?.rms_slope())
             .map_err(to_py)
@@ -365,12 +377,12 @@ fn pairs(
 #[pyo3(signature = (spectrum, *, seed, duration, components, cutoff, time_step))]
 fn synthesize_wave<'py>(
     py: Python<'py>,
-    spectrum: &Spectrum,
-    seed: u64,
-    duration: f64,
-    components: usize,
-    cutoff: f64,
-    time_step: f64,
+    #[pyo3(from_py_with = arg::spectrum)] spectrum: PyRef<'_, Spectrum>,
+    #[pyo3(from_py_with = arg::seed)] seed: u64,
+    #[pyo3(from_py_with = arg::duration)] duration: f64,
+    #[pyo3(from_py_with = arg::components)] components: usize,
+    #[pyo3(from_py_with = arg::cutoff)] cutoff: f64,
+    #[pyo3(from_py_with = arg::time_step)] time_step: f64,
 ) -> PyResult<(Array<'py>, Array<'py>, Array<'py>)> {
     let inner = spectrum.inner.clone();
     let (time, elevation, slope) = py
@@ -427,9 +439,9 @@ impl Sea {
     #[staticmethod]
     #[pyo3(signature = (*, period, amplitude = None, slope_amplitude = None))]
     fn regular(
-        period: f64,
-        amplitude: Option<f64>,
-        slope_amplitude: Option<f64>,
+        #[pyo3(from_py_with = arg::period)] period: f64,
+        #[pyo3(from_py_with = arg::amplitude)] amplitude: Option<f64>,
+        #[pyo3(from_py_with = arg::slope_amplitude)] slope_amplitude: Option<f64>,
     ) -> PyResult<Self> {
         at_most_one(
             &["amplitude", "slope_amplitude"],
@@ -461,7 +473,12 @@ impl Sea {
     /// the same sea, bit for bit). Checked when a ``Simulation`` is built.
     #[staticmethod]
     #[pyo3(signature = (spectrum, *, seed, components, cutoff))]
-    fn irregular(spectrum: &Spectrum, seed: u64, components: usize, cutoff: f64) -> PyResult<Self> {
+    fn irregular(
+        #[pyo3(from_py_with = arg::spectrum)] spectrum: PyRef<'_, Spectrum>,
+        #[pyo3(from_py_with = arg::seed)] seed: u64,
+        #[pyo3(from_py_with = arg::components)] components: usize,
+        #[pyo3(from_py_with = arg::cutoff)] cutoff: f64,
+    ) -> PyResult<Self> {
         finite("cutoff", cutoff)?;
         Ok(Self {
             inner: RustSea::Irregular(gyrostab::sim::IrregularSea {
@@ -478,7 +495,7 @@ impl Sea {
     }
 
     /// The same sea with another seed (an irregular sea only).
-    fn with_seed(&self, seed: u64) -> PyResult<Self> {
+    fn with_seed(&self, #[pyo3(from_py_with = arg::seed)] seed: u64) -> PyResult<Self> {
         Ok(Self {
             inner: self.inner.with_seed(seed).map_err(to_py)?,
             description: format!("{}.with_seed({seed})", self.description),

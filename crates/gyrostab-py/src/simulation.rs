@@ -12,6 +12,7 @@ use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use rayon::prelude::*;
 
+use crate::arg;
 use crate::error::{bad_argument, to_py};
 use crate::gyro::units_of;
 use crate::sea::Sea;
@@ -429,18 +430,18 @@ impl Simulation {
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         py: Python<'_>,
-        vessel: &Vessel,
-        duration: f64,
+        #[pyo3(from_py_with = arg::vessel)] vessel: PyRef<'_, Vessel>,
+        #[pyo3(from_py_with = arg::duration)] duration: f64,
         gyros: Option<&Bound<'_, PyAny>>,
-        sea: Option<&Sea>,
-        step: Option<f64>,
-        method: &str,
-        rtol: Option<f64>,
-        atol: Option<f64>,
-        output_interval: Option<f64>,
-        capsize_angle: Option<f64>,
-        initial_roll: f64,
-        initial_roll_rate: f64,
+        #[pyo3(from_py_with = arg::sea)] sea: Option<PyRef<'_, Sea>>,
+        #[pyo3(from_py_with = arg::step)] step: Option<f64>,
+        #[pyo3(from_py_with = arg::method)] method: &'static str,
+        #[pyo3(from_py_with = arg::rtol)] rtol: Option<f64>,
+        #[pyo3(from_py_with = arg::atol)] atol: Option<f64>,
+        #[pyo3(from_py_with = arg::output_interval)] output_interval: Option<f64>,
+        #[pyo3(from_py_with = arg::capsize_angle)] capsize_angle: Option<f64>,
+        #[pyo3(from_py_with = arg::initial_roll)] initial_roll: f64,
+        #[pyo3(from_py_with = arg::initial_roll_rate)] initial_roll_rate: f64,
     ) -> PyResult<Self> {
         let mut b = RustSimulation::builder()
             .vessel(&vessel.inner)
@@ -523,7 +524,11 @@ impl Simulation {
 
     /// The same simulation in the same sea with another seed (an irregular
     /// sea only).
-    fn with_seed(&self, py: Python<'_>, seed: u64) -> PyResult<Self> {
+    fn with_seed(
+        &self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = arg::seed)] seed: u64,
+    ) -> PyResult<Self> {
         Ok(Self {
             inner: py.detach(|| self.inner.with_seed(seed)).map_err(to_py)?,
         })
@@ -541,7 +546,11 @@ impl Simulation {
     /// >>> summary = sim.monte_carlo(range(1, 9))
     /// >>> len(summary.seeds), summary.reduction_std.mean > 0.5
     /// (8, True)
-    fn monte_carlo(&self, py: Python<'_>, seeds: Vec<u64>) -> PyResult<MonteCarloSummary> {
+    fn monte_carlo(
+        &self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = arg::seeds)] seeds: Vec<u64>,
+    ) -> PyResult<MonteCarloSummary> {
         let summary = py
             .detach(|| sim::monte_carlo(&self.inner, seeds))
             .map_err(to_py)?;
@@ -553,7 +562,7 @@ impl Simulation {
     fn rao<'py>(
         &self,
         py: Python<'py>,
-        omega: numpy::PyReadonlyArray1<'py, f64>,
+        #[pyo3(from_py_with = arg::omega)] omega: numpy::PyReadonlyArray1<'py, f64>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let omega = crate::sea::finite_slice("omega", &omega)?;
         let roll = self.inner.roll_model();
@@ -599,7 +608,9 @@ fn batch<T: Send>(
     simulations: &[PyRef<'_, Simulation>],
     run: impl Fn(&RustSimulation) -> gyrostab::sim::Result<T> + Sync,
 ) -> PyResult<Vec<T>> {
-    let simulations: Vec<RustSimulation> = simulations.iter().map(|s| s.inner.clone()).collect();
+    // Borrowed, not cloned: the classes are frozen, so the Rust
+    // simulations can be shared with the pool while the `PyRef`s hold them.
+    let simulations: Vec<&RustSimulation> = simulations.iter().map(|s| &s.inner).collect();
     py.detach(|| {
         simulations
             .par_iter()
@@ -617,8 +628,8 @@ fn batch<T: Send>(
 #[pyo3(signature = (simulations, *, gyros_on = true))]
 fn run_many(
     py: Python<'_>,
-    simulations: Vec<PyRef<'_, Simulation>>,
-    gyros_on: bool,
+    #[pyo3(from_py_with = arg::simulations)] simulations: Vec<PyRef<'_, Simulation>>,
+    #[pyo3(from_py_with = arg::gyros_on)] gyros_on: bool,
 ) -> PyResult<Vec<RunMetrics>> {
     let runs = batch(py, &simulations, |s| {
         if gyros_on { s.run() } else { s.run_gyros_off() }.map(|r| r.metrics)
@@ -642,7 +653,7 @@ fn run_many(
 #[pyfunction]
 fn compare_many(
     py: Python<'_>,
-    simulations: Vec<PyRef<'_, Simulation>>,
+    #[pyo3(from_py_with = arg::simulations)] simulations: Vec<PyRef<'_, Simulation>>,
 ) -> PyResult<Vec<ComparisonMetrics>> {
     let runs = batch(py, &simulations, |s| {
         s.compare()
@@ -719,10 +730,10 @@ pub struct RollPrediction {
 #[pyo3(signature = (vessel, gyros, spectrum, *, cutoff))]
 fn predict_in_sea(
     py: Python<'_>,
-    vessel: &Vessel,
+    #[pyo3(from_py_with = arg::vessel)] vessel: PyRef<'_, Vessel>,
     gyros: &Bound<'_, PyAny>,
-    spectrum: &crate::sea::Spectrum,
-    cutoff: f64,
+    #[pyo3(from_py_with = arg::spectrum)] spectrum: PyRef<'_, crate::sea::Spectrum>,
+    #[pyo3(from_py_with = arg::cutoff)] cutoff: f64,
 ) -> PyResult<RollPrediction> {
     let units = units_of(Some(gyros))?;
     let roll = vessel.inner.roll_model();
@@ -752,9 +763,9 @@ fn predict_in_sea(
 #[pyfunction]
 fn rao<'py>(
     py: Python<'py>,
-    vessel: &Vessel,
+    #[pyo3(from_py_with = arg::vessel)] vessel: PyRef<'_, Vessel>,
     gyros: Option<&Bound<'_, PyAny>>,
-    omega: numpy::PyReadonlyArray1<'py, f64>,
+    #[pyo3(from_py_with = arg::omega)] omega: numpy::PyReadonlyArray1<'py, f64>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let omega = crate::sea::finite_slice("omega", &omega)?;
     let units = units_of(gyros)?;

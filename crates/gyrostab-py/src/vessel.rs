@@ -8,6 +8,7 @@ use gyrostab::hydro::{
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
+use crate::arg;
 use crate::error::{at_most_one, bad_argument, to_py};
 
 /// A float array handed to Python.
@@ -169,26 +170,26 @@ impl Vessel {
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         py: Python<'_>,
-        displacement_mass: f64,
-        metacentric_height: f64,
-        beam: f64,
-        draft: f64,
-        waterline_length: f64,
-        roll_radius_of_gyration: Option<f64>,
-        roll_inertia: Option<f64>,
-        natural_roll_period: Option<f64>,
-        added_inertia_fraction: Option<f64>,
-        added_inertia: Option<f64>,
-        damping_ratio: Option<f64>,
-        linear_damping: Option<f64>,
-        quadratic_damping: Option<f64>,
-        cubic_damping: Option<f64>,
-        metacentric_radius: Option<f64>,
-        gz_polynomial: Option<(f64, f64)>,
-        wave_slope_coefficient: Option<f64>,
-        water_density: Option<f64>,
-        gravity: Option<f64>,
-        allow_unstable: Option<bool>,
+        #[pyo3(from_py_with = arg::displacement_mass)] displacement_mass: f64,
+        #[pyo3(from_py_with = arg::metacentric_height)] metacentric_height: f64,
+        #[pyo3(from_py_with = arg::beam)] beam: f64,
+        #[pyo3(from_py_with = arg::draft)] draft: f64,
+        #[pyo3(from_py_with = arg::waterline_length)] waterline_length: f64,
+        #[pyo3(from_py_with = arg::roll_radius_of_gyration)] roll_radius_of_gyration: Option<f64>,
+        #[pyo3(from_py_with = arg::roll_inertia)] roll_inertia: Option<f64>,
+        #[pyo3(from_py_with = arg::natural_roll_period)] natural_roll_period: Option<f64>,
+        #[pyo3(from_py_with = arg::added_inertia_fraction)] added_inertia_fraction: Option<f64>,
+        #[pyo3(from_py_with = arg::added_inertia)] added_inertia: Option<f64>,
+        #[pyo3(from_py_with = arg::damping_ratio)] damping_ratio: Option<f64>,
+        #[pyo3(from_py_with = arg::linear_damping)] linear_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::quadratic_damping)] quadratic_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::cubic_damping)] cubic_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::metacentric_radius)] metacentric_radius: Option<f64>,
+        #[pyo3(from_py_with = arg::gz_polynomial)] gz_polynomial: Option<(f64, f64)>,
+        #[pyo3(from_py_with = arg::wave_slope_coefficient)] wave_slope_coefficient: Option<f64>,
+        #[pyo3(from_py_with = arg::water_density)] water_density: Option<f64>,
+        #[pyo3(from_py_with = arg::gravity)] gravity: Option<f64>,
+        #[pyo3(from_py_with = arg::allow_unstable)] allow_unstable: Option<bool>,
     ) -> PyResult<Self> {
         let particulars = Particulars {
             displacement_mass: Some(displacement_mass),
@@ -228,7 +229,7 @@ impl Vessel {
     /// >>> gs.Vessel.preset("jh750_stand_in").displacement_mass
     /// 3000.0
     #[staticmethod]
-    fn preset(name: &str) -> PyResult<Self> {
+    fn preset(#[pyo3(from_py_with = arg::name)] name: String) -> PyResult<Self> {
         let (name, make) = VESSEL_PRESETS
             .iter()
             .find(|(n, _)| *n == name)
@@ -272,21 +273,21 @@ impl Vessel {
     #[allow(clippy::too_many_arguments)]
     fn from_hull(
         py: Python<'_>,
-        hull: &Hull,
-        mass: f64,
-        longitudinal_centre_of_gravity: f64,
-        vertical_centre_of_gravity: f64,
-        roll_radius_of_gyration: Option<f64>,
-        roll_inertia: Option<f64>,
-        natural_roll_period: Option<f64>,
-        added_inertia_fraction: Option<f64>,
-        added_inertia: Option<f64>,
-        damping_ratio: Option<f64>,
-        linear_damping: Option<f64>,
-        quadratic_damping: Option<f64>,
-        cubic_damping: Option<f64>,
-        wave_slope_coefficient: Option<f64>,
-        allow_unstable: Option<bool>,
+        #[pyo3(from_py_with = arg::hull)] hull: PyRef<'_, Hull>,
+        #[pyo3(from_py_with = arg::mass)] mass: f64,
+        #[pyo3(from_py_with = arg::longitudinal_centre_of_gravity)] longitudinal_centre_of_gravity: f64,
+        #[pyo3(from_py_with = arg::vertical_centre_of_gravity)] vertical_centre_of_gravity: f64,
+        #[pyo3(from_py_with = arg::roll_radius_of_gyration)] roll_radius_of_gyration: Option<f64>,
+        #[pyo3(from_py_with = arg::roll_inertia)] roll_inertia: Option<f64>,
+        #[pyo3(from_py_with = arg::natural_roll_period)] natural_roll_period: Option<f64>,
+        #[pyo3(from_py_with = arg::added_inertia_fraction)] added_inertia_fraction: Option<f64>,
+        #[pyo3(from_py_with = arg::added_inertia)] added_inertia: Option<f64>,
+        #[pyo3(from_py_with = arg::damping_ratio)] damping_ratio: Option<f64>,
+        #[pyo3(from_py_with = arg::linear_damping)] linear_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::quadratic_damping)] quadratic_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::cubic_damping)] cubic_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::wave_slope_coefficient)] wave_slope_coefficient: Option<f64>,
+        #[pyo3(from_py_with = arg::allow_unstable)] allow_unstable: Option<bool>,
     ) -> PyResult<Self> {
         let particulars = Particulars {
             roll_radius_of_gyration,
@@ -340,26 +341,26 @@ impl Vessel {
     #[allow(clippy::too_many_arguments)]
     fn replace(
         &self,
-        displacement_mass: Option<f64>,
-        metacentric_height: Option<f64>,
-        beam: Option<f64>,
-        draft: Option<f64>,
-        waterline_length: Option<f64>,
-        roll_radius_of_gyration: Option<f64>,
-        roll_inertia: Option<f64>,
-        natural_roll_period: Option<f64>,
-        added_inertia_fraction: Option<f64>,
-        added_inertia: Option<f64>,
-        damping_ratio: Option<f64>,
-        linear_damping: Option<f64>,
-        quadratic_damping: Option<f64>,
-        cubic_damping: Option<f64>,
-        metacentric_radius: Option<f64>,
-        gz_polynomial: Option<(f64, f64)>,
-        wave_slope_coefficient: Option<f64>,
-        water_density: Option<f64>,
-        gravity: Option<f64>,
-        allow_unstable: Option<bool>,
+        #[pyo3(from_py_with = arg::displacement_mass)] displacement_mass: Option<f64>,
+        #[pyo3(from_py_with = arg::metacentric_height)] metacentric_height: Option<f64>,
+        #[pyo3(from_py_with = arg::beam)] beam: Option<f64>,
+        #[pyo3(from_py_with = arg::draft)] draft: Option<f64>,
+        #[pyo3(from_py_with = arg::waterline_length)] waterline_length: Option<f64>,
+        #[pyo3(from_py_with = arg::roll_radius_of_gyration)] roll_radius_of_gyration: Option<f64>,
+        #[pyo3(from_py_with = arg::roll_inertia)] roll_inertia: Option<f64>,
+        #[pyo3(from_py_with = arg::natural_roll_period)] natural_roll_period: Option<f64>,
+        #[pyo3(from_py_with = arg::added_inertia_fraction)] added_inertia_fraction: Option<f64>,
+        #[pyo3(from_py_with = arg::added_inertia)] added_inertia: Option<f64>,
+        #[pyo3(from_py_with = arg::damping_ratio)] damping_ratio: Option<f64>,
+        #[pyo3(from_py_with = arg::linear_damping)] linear_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::quadratic_damping)] quadratic_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::cubic_damping)] cubic_damping: Option<f64>,
+        #[pyo3(from_py_with = arg::metacentric_radius)] metacentric_radius: Option<f64>,
+        #[pyo3(from_py_with = arg::gz_polynomial)] gz_polynomial: Option<(f64, f64)>,
+        #[pyo3(from_py_with = arg::wave_slope_coefficient)] wave_slope_coefficient: Option<f64>,
+        #[pyo3(from_py_with = arg::water_density)] water_density: Option<f64>,
+        #[pyo3(from_py_with = arg::gravity)] gravity: Option<f64>,
+        #[pyo3(from_py_with = arg::allow_unstable)] allow_unstable: Option<bool>,
     ) -> PyResult<Self> {
         let particulars = Particulars {
             displacement_mass,
@@ -465,7 +466,7 @@ impl Vessel {
     fn righting_lever<'py>(
         &self,
         py: Python<'py>,
-        heel: crate::sea::FloatOrArray<'py>,
+        #[pyo3(from_py_with = arg::heel)] heel: crate::sea::FloatOrArray<'py>,
     ) -> PyResult<Py<PyAny>> {
         let restoring = self.inner.restoring();
         Ok(match heel {
@@ -528,7 +529,10 @@ fn hull_of(mesh: Result<Mesh, gyrostab::hull::HullError>) -> PyResult<Hull> {
 impl Hull {
     /// Reads a mesh file (``.stl``, ``.gdf``, ``.mar``; by extension).
     #[staticmethod]
-    fn from_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
+    fn from_file(
+        py: Python<'_>,
+        #[pyo3(from_py_with = arg::path)] path: std::path::PathBuf,
+    ) -> PyResult<Self> {
         py.detach(move || hull_of(gyrostab::hull::io::read_mesh_file(&path)))
     }
 
@@ -536,8 +540,8 @@ impl Hull {
     /// vertex indices, counter-clockwise seen from outside).
     #[staticmethod]
     fn from_arrays(
-        vertices: PyReadonlyArray2<'_, f64>,
-        faces: PyReadonlyArray2<'_, i64>,
+        #[pyo3(from_py_with = arg::vertices)] vertices: PyReadonlyArray2<'_, f64>,
+        #[pyo3(from_py_with = arg::faces)] faces: PyReadonlyArray2<'_, i64>,
     ) -> PyResult<Self> {
         let v = vertices.as_array();
         if v.ncols() != 3 {
@@ -582,12 +586,12 @@ impl Hull {
     #[staticmethod]
     #[pyo3(signature = (*, length, beam, depth, along_length = 20, across_beam = 6, up_depth = 4))]
     fn r#box(
-        length: f64,
-        beam: f64,
-        depth: f64,
-        along_length: usize,
-        across_beam: usize,
-        up_depth: usize,
+        #[pyo3(from_py_with = arg::length)] length: f64,
+        #[pyo3(from_py_with = arg::beam)] beam: f64,
+        #[pyo3(from_py_with = arg::depth)] depth: f64,
+        #[pyo3(from_py_with = arg::along_length)] along_length: usize,
+        #[pyo3(from_py_with = arg::across_beam)] across_beam: usize,
+        #[pyo3(from_py_with = arg::up_depth)] up_depth: usize,
     ) -> PyResult<Self> {
         let generator = BoxHull::new(length, beam, depth).map_err(to_py)?;
         hull_of(generator.mesh(along_length, across_beam, up_depth))
@@ -598,12 +602,12 @@ impl Hull {
     #[staticmethod]
     #[pyo3(signature = (*, length, beam, draught, depth, stations = 40, waterlines = 16))]
     fn wigley(
-        length: f64,
-        beam: f64,
-        draught: f64,
-        depth: f64,
-        stations: usize,
-        waterlines: usize,
+        #[pyo3(from_py_with = arg::length)] length: f64,
+        #[pyo3(from_py_with = arg::beam)] beam: f64,
+        #[pyo3(from_py_with = arg::draught)] draught: f64,
+        #[pyo3(from_py_with = arg::depth)] depth: f64,
+        #[pyo3(from_py_with = arg::stations)] stations: usize,
+        #[pyo3(from_py_with = arg::waterlines)] waterlines: usize,
     ) -> PyResult<Self> {
         let generator = WigleyHull::new(length, beam, draught, depth).map_err(to_py)?;
         hull_of(generator.mesh(stations, waterlines))
@@ -628,9 +632,9 @@ impl Hull {
     fn gz_curve<'py>(
         &self,
         py: Python<'py>,
-        mass: f64,
-        longitudinal_centre_of_gravity: f64,
-        vertical_centre_of_gravity: f64,
+        #[pyo3(from_py_with = arg::mass)] mass: f64,
+        #[pyo3(from_py_with = arg::longitudinal_centre_of_gravity)] longitudinal_centre_of_gravity: f64,
+        #[pyo3(from_py_with = arg::vertical_centre_of_gravity)] vertical_centre_of_gravity: f64,
     ) -> PyResult<(f64, Array<'py>, Array<'py>)> {
         let loading = LoadingCondition {
             mass,

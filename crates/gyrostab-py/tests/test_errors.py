@@ -12,16 +12,15 @@ import gyrostab as gs
 NAN = float("nan")
 
 
-def text(error):
-    """The message and its notes (where Python 3.11+ names the argument of a
-    failed conversion: "while processing 'x'")."""
-    return " ".join([str(error), *getattr(error, "__notes__", [])])
-
-
 def raises(kind, argument, call, *args, **kwargs):
+    """The call raises `kind` whose message itself names `argument`: only
+    str(exception), not the notes, where PyO3 names the argument of a failed
+    conversion on Python 3.11+ ("while processing 'x'") and which Python 3.9
+    and 3.10 neither have nor print."""
     with pytest.raises(kind) as caught:
         call(*args, **kwargs)
-    assert f"'{argument}'" in text(caught.value) or f"`{argument}`" in text(caught.value), text(caught.value)
+    message = str(caught.value)
+    assert f"'{argument}'" in message or f"`{argument}`" in message, message
     return caught.value
 
 
