@@ -76,6 +76,9 @@ pub enum VesselPreset {
     /// radiation memory, the hull's wave excitation, viscous ζ = 0.02):
     /// `"jh750_bem_stand_in"`.
     Jh750BemStandIn,
+    /// The same boat free to sway, as it floats: the sway equation
+    /// eliminated from its database (`"jh750_bem_free_sway_stand_in"`).
+    Jh750BemFreeSwayStandIn,
     /// The Townsend–Shenoi 4 m test boat (`"townsend_shenoi_4m"`, as the
     /// documentation names it; the digit-joined `"townsend_shenoi4m"` of
     /// earlier versions is still read).

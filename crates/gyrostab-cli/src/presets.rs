@@ -18,6 +18,7 @@ pub fn vessel(preset: VesselPreset) -> Vessel {
         VesselPreset::Jh750StandIn => hydro_presets::jh750_stand_in(),
         VesselPreset::Jh750LinearStandIn => hydro_presets::jh750_linear_stand_in(),
         VesselPreset::Jh750BemStandIn => hydro_presets::jh750_bem_stand_in(),
+        VesselPreset::Jh750BemFreeSwayStandIn => hydro_presets::jh750_bem_free_sway_stand_in(),
         VesselPreset::TownsendShenoi4m => hydro_presets::townsend_shenoi_4m(),
         VesselPreset::Seebar => hydro_presets::seebar(),
     }

@@ -54,6 +54,7 @@
 mod damping;
 mod database;
 mod error;
+mod free_sway;
 mod gz_interpolant;
 mod gz_table;
 mod hydrodynamics;

@@ -191,6 +191,60 @@ pub fn jh750_bem_stand_in() -> Vessel {
         .expect("the stand-in's particulars are valid")
 }
 
+/// [`jh750_hydrodynamics`] for the hull free to sway: the sway equation
+/// eliminated frequency by frequency
+/// ([`HydrodynamicDatabase::free_to_sway`], at the stand-in's 3000 kg), so
+/// that roll carries the sway's reaction in its added inertia, damping and
+/// wave moment; the memory fitted to those (order 4, within 0.8 %; not
+/// passive: its damping dips to −2.5 N m s/rad near 0.7 rad/s, 0.2 % of
+/// its peak, far below the boat's viscous damping, so the roll damping
+/// stays positive). Computed once per process, then cloned.
+///
+/// ```
+/// use gyrostab_hydro::presets;
+/// let held = presets::jh750_hydrodynamics();
+/// let free = presets::jh750_hydrodynamics_free_to_sway();
+/// // Free to sway, the hull rolls with less added inertia.
+/// assert!(free.added_inertia_infinite() < held.added_inertia_infinite());
+/// let fit = free.fit().unwrap();
+/// assert!(fit.error < 0.02 && !fit.passive);
+/// ```
+pub fn jh750_hydrodynamics_free_to_sway() -> Hydrodynamics {
+    static HYDRODYNAMICS: OnceLock<Hydrodynamics> = OnceLock::new();
+    HYDRODYNAMICS
+        .get_or_init(|| {
+            let held = jh750_hydrodynamics();
+            let mass = jh750_stand_in_hull().loading().mass;
+            held.database()
+                .free_to_sway(mass)
+                .and_then(|free| Hydrodynamics::new(free, RadiationFitSettings::default()))
+                .expect("the committed database eliminates its sway and fits")
+        })
+        .clone()
+}
+
+/// [`jh750_bem_stand_in`] free to sway, as a floating boat is: its
+/// hydrodynamics are [`jh750_hydrodynamics_free_to_sway`]'s, everything
+/// else the same (`"jh750_bem_free_sway_stand_in"` in a scenario file).
+///
+/// ```
+/// use gyrostab_hydro::presets;
+/// let free = presets::jh750_bem_free_sway_stand_in();
+/// let held = presets::jh750_bem_stand_in();
+/// // Less added inertia: a shorter roll period than held in sway.
+/// assert!(free.natural_period()? < held.natural_period()?);
+/// # Ok::<(), gyrostab_hydro::HydroError>(())
+/// ```
+pub fn jh750_bem_free_sway_stand_in() -> Vessel {
+    jh750_stand_in_hull()
+        .vessel_builder()
+        .roll_radius_of_gyration(0.4 * 2.5)
+        .hydrodynamics(jh750_hydrodynamics_free_to_sway())
+        .damping_ratio(0.02)
+        .build()
+        .expect("the stand-in's particulars are valid")
+}
+
 /// The 7.5 m stand-in as it was before it had a hull, kept for comparison:
 /// L 7.5 m, B 2.5 m, d 0.45 m, 3000 kg, GM 1.0 m, k_xx = 0.4 B,
 /// A44 = 0.2 I44, ζ = 0.05, linear GZ (it cannot capsize), r = 1. All

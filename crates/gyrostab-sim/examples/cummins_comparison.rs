@@ -1,8 +1,9 @@
 //! The 7.5 m hull stand-in three ways, in three short beam seas, gyros off
 //! and on: with the assumed constant coefficients (A44 = 0.2 I44, ζ = 0.05,
 //! the slope model's wave moment), with its BEM database's radiation memory
-//! under the slope model, and with the memory and the hull's excitation
-//! transfer function. The figures of docs/validation.md's "Hydrodynamics
+//! under the slope model, with the memory and the hull's excitation
+//! transfer function, and the same free to sway (the sway equation
+//! eliminated from the database). The figures of docs/validation.md's "Hydrodynamics
 //! from the hull".
 //!
 //! ```sh
@@ -11,7 +12,7 @@
 
 use gyrostab_gyro::presets::jh750_stand_in_pair;
 use gyrostab_hydro::Vessel;
-use gyrostab_hydro::presets::{jh750_bem_stand_in, jh750_stand_in};
+use gyrostab_hydro::presets::{jh750_bem_free_sway_stand_in, jh750_bem_stand_in, jh750_stand_in};
 use gyrostab_sea::Jonswap;
 use gyrostab_sim::frequency::LinearisedSystem;
 use gyrostab_sim::{Sea, Simulation, WaveExcitationModel};
@@ -40,6 +41,7 @@ fn roll_mode(vessel: &Vessel) -> (f64, f64) {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let constant = jh750_stand_in();
     let bem = jh750_bem_stand_in();
+    let free = jh750_bem_free_sway_stand_in();
     let hydrodynamics = bem
         .hydrodynamics()
         .expect("the BEM stand-in has a database");
@@ -52,7 +54,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         100.0 * fit.error,
         fit.passive
     );
-    for (name, vessel) in [("constant", &constant), ("BEM", &bem)] {
+    let free_hydrodynamics = free.hydrodynamics().expect("a database");
+    let free_fit = free_hydrodynamics.fit().expect("a memory model");
+    println!(
+        "free to sway: A44(inf) {:.1} kg m2; memory order {}, fit error {:.2} %, passive {}",
+        free_hydrodynamics.added_inertia_infinite(),
+        free_fit.order,
+        100.0 * free_fit.error,
+        free_fit.passive
+    );
+    for (name, vessel) in [
+        ("constant", &constant),
+        ("BEM", &bem),
+        ("BEM free to sway", &free),
+    ] {
         let (period, zeta) = roll_mode(vessel);
         println!("{name}: damped roll period {period:.3} s, roll-mode damping ratio {zeta:.4}");
     }
@@ -69,6 +84,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (
             "BEM memory, hull transfer",
             &bem,
+            WaveExcitationModel::Transfer,
+        ),
+        (
+            "BEM free to sway, hull transfer",
+            &free,
             WaveExcitationModel::Transfer,
         ),
     ];

@@ -251,57 +251,64 @@ fn the_built_in_boat_meets_its_database_rao_gyros_off_and_on() {
     // Regular beam waves on the stand-in with its BEM database, against
     // the frequency-domain RAO from the database directly: at each ω,
     // (C44 − ω²(I44 + A44(ω)) + iω(B_visc + B44(ω)) + gyros)⁻¹ X44(ω, 90°).
+    // Held in sway (the roll–roll entries alone) and free to sway (the
+    // sway eliminated, whose roll meets the coupled 2 × 2 solution of the
+    // database: gyrostab-hydro's free_sway tests).
     use gyrostab_sim::frequency::LinearGyro;
-    let vessel = presets::jh750_bem_stand_in();
-    let hydrodynamics = vessel.hydrodynamics().unwrap().clone();
-    let amplitude = 0.005;
-    for gyros in [false, true] {
-        let mut worst: f64 = 0.0;
-        for k in 0..10 {
-            let omega = 1.5 + 0.33 * f64::from(k);
-            let wave = RegularWave::new(amplitude, std::f64::consts::TAU / omega).unwrap();
-            let mut builder = Simulation::builder()
-                .vessel(&vessel)
-                .sea(Sea::Regular(wave))
-                .duration(150.0);
-            if gyros {
-                builder = builder.double_gyro(jh750_stand_in_pair());
-            }
-            let simulation = builder.build().unwrap();
-            let run = simulation.run().unwrap();
-            let start = run.series.time.iter().position(|&t| t >= 120.0).unwrap();
-            let simulated = run.series.roll[start..]
-                .iter()
-                .fold(0.0_f64, |m, v| m.max(v.abs()));
-            let linear_gyros: Vec<LinearGyro> = if gyros {
-                simulation
-                    .units()
+    for vessel in [
+        presets::jh750_bem_stand_in(),
+        presets::jh750_bem_free_sway_stand_in(),
+    ] {
+        let hydrodynamics = vessel.hydrodynamics().unwrap().clone();
+        let amplitude = 0.005;
+        for gyros in [false, true] {
+            let mut worst: f64 = 0.0;
+            for k in 0..10 {
+                let omega = 1.5 + 0.33 * f64::from(k);
+                let wave = RegularWave::new(amplitude, std::f64::consts::TAU / omega).unwrap();
+                let mut builder = Simulation::builder()
+                    .vessel(&vessel)
+                    .sea(Sea::Regular(wave))
+                    .duration(150.0);
+                if gyros {
+                    builder = builder.double_gyro(jh750_stand_in_pair());
+                }
+                let simulation = builder.build().unwrap();
+                let run = simulation.run().unwrap();
+                let start = run.series.time.iter().position(|&t| t >= 120.0).unwrap();
+                let simulated = run.series.roll[start..]
                     .iter()
-                    .map(|unit| LinearGyro::from_unit(unit).unwrap())
-                    .collect()
-            } else {
-                Vec::new()
-            };
-            let system = LinearisedSystem::from_parts(
-                vessel.roll_inertia() + hydrodynamics.added_inertia(omega).unwrap(),
-                vessel.damping().linear() + hydrodynamics.radiation_damping(omega).unwrap(),
-                simulation.roll_model().upright_stiffness(),
-                1.0,
-                linear_gyros,
-            )
-            .unwrap();
-            let excitation = hydrodynamics
-                .roll_excitation(omega, std::f64::consts::FRAC_PI_2)
+                    .fold(0.0_f64, |m, v| m.max(v.abs()));
+                let linear_gyros: Vec<LinearGyro> = if gyros {
+                    simulation
+                        .units()
+                        .iter()
+                        .map(|unit| LinearGyro::from_unit(unit).unwrap())
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                let system = LinearisedSystem::from_parts(
+                    vessel.roll_inertia() + hydrodynamics.added_inertia(omega).unwrap(),
+                    vessel.damping().linear() + hydrodynamics.radiation_damping(omega).unwrap(),
+                    simulation.roll_model().upright_stiffness(),
+                    1.0,
+                    linear_gyros,
+                )
                 .unwrap();
-            let predicted = (system.roll_per_moment(omega) * excitation).norm() * amplitude;
-            let error = (simulated / predicted - 1.0).abs();
-            worst = worst.max(error);
-            assert!(
-                error < 0.02,
-                "gyros {gyros}, ω = {omega}: {simulated} vs {predicted}"
-            );
+                let excitation = hydrodynamics
+                    .roll_excitation(omega, std::f64::consts::FRAC_PI_2)
+                    .unwrap();
+                let predicted = (system.roll_per_moment(omega) * excitation).norm() * amplitude;
+                let error = (simulated / predicted - 1.0).abs();
+                worst = worst.max(error);
+                assert!(
+                    error < 0.02,
+                    "gyros {gyros}, ω = {omega}: {simulated} vs {predicted}"
+                );
+            }
+            eprintln!("gyros {gyros}: worst relative difference {worst:.4}");
         }
-        eprintln!("gyros {gyros}: worst relative difference {worst:.4}");
     }
 }
 
