@@ -444,7 +444,7 @@ fn a_design_sea_above_the_vessels_database_is_refused_by_name() {
             highest,
         } => {
             assert_eq!(sea, presets::table1_seas().unwrap()[0].name());
-            assert_eq!(*cutoff, 8.0);
+            assert_eq!(cutoff.to_bits(), 8.0_f64.to_bits());
             // The database's highest frequency, 2π over its shortest
             // period, is 6 rad/s to its file's rounding.
             approx::assert_relative_eq!(*highest, BEM_HIGHEST_FREQUENCY, max_relative = 1e-5);

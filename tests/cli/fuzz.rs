@@ -2342,7 +2342,9 @@ impl SmallDatabase {
     fn files(&self) -> [String; 3] {
         let modes: &[f64] = if self.sway { &[2.0, 4.0] } else { &[4.0] };
         // The sway entries of the pair, relative to roll's.
-        let share = |i: f64, j: f64| match (i == 4.0, j == 4.0) {
+        // (Modes are whole numbers, 2 or 4.)
+        let is_roll = |mode: f64| (mode - 4.0).abs() < 0.5;
+        let share = |i: f64, j: f64| match (is_roll(i), is_roll(j)) {
             (true, true) => 1.0,
             (false, false) => 3.0,
             _ => -0.4,

@@ -149,7 +149,8 @@ impl SwayCoupling {
             Complex::new(-omega * omega * (rigid + a[(i, j)]), omega * b[(i, j)])
         };
         let sway = impedance(SWAY, SWAY, mass);
-        if !(sway.norm() > 0.0) || !sway.norm().is_finite() {
+        let size = sway.norm();
+        if size.is_nan() || size <= 0.0 || size.is_infinite() {
             return Err(HydroError::Database {
                 message: format!(
                     "the sway impedance vanishes at {omega} rad/s (m + A22 = {}, B22 = {}): the sway cannot be eliminated",
@@ -189,7 +190,7 @@ fn uncoupled(matrix: &Matrix2<f64>) -> Matrix2<f64> {
 /// inertia's at both ends).
 fn limit_added_mass(mass: f64, a: &Matrix2<f64>) -> Result<Matrix2<f64>> {
     let sway = mass + a[(SWAY, SWAY)];
-    if !(sway > 0.0) {
+    if sway.is_nan() || sway <= 0.0 {
         return Err(HydroError::Database {
             message: format!(
                 "m + A22 = {sway} kg at a frequency limit: the sway cannot be eliminated"
