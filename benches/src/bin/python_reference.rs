@@ -255,6 +255,28 @@ fn main() -> gyrostab::Result<()> {
         "sizing_evaluations": sizing.evaluations,
     });
 
+    // The BEM stand-in, held in sway and free to sway, with its pair in sea
+    // state 3 cut off at its database's 6 rad/s (radiation memory and the
+    // hull's excitation).
+    let wmo3_bem = WmoSeaState::from_code(3)?.spectrum()?;
+    let mut bem = serde_json::Map::new();
+    for (name, vessel) in [
+        ("held", vessels::jh750_bem_stand_in()),
+        ("free", vessels::jh750_bem_free_sway_stand_in()),
+    ] {
+        let comparison = Simulation::builder()
+            .vessel(&vessel)
+            .double_gyro(gyros::jh750_stand_in_pair())
+            .sea(Sea::irregular(wmo3_bem.clone(), 7, 256, 6.0))
+            .duration(30.0)
+            .build()?
+            .compare()?;
+        bem.insert(
+            name.to_owned(),
+            json!({"off": run(&comparison.off), "on": run(&comparison.on)}),
+        );
+    }
+
     // Errors: the message each bad input gets from the Rust API.
     let message = |result: Result<(), gyrostab::Error>| result.err().map(|e| e.to_string());
     let stand_in = vessels::jh750_stand_in();
@@ -282,6 +304,7 @@ fn main() -> gyrostab::Result<()> {
         "monte_carlo": monte_carlo,
         "bfo": bfo,
         "design": design,
+        "bem": bem,
     });
     println!("{reference}");
     Ok(())

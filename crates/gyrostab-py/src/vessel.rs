@@ -144,11 +144,16 @@ pub struct Vessel {
 /// A built-in vessel by name.
 type Preset = (&'static str, fn() -> RustVessel);
 
-const VESSEL_PRESETS: [Preset; 4] = [
+const VESSEL_PRESETS: [Preset; 6] = [
     ("jh750_stand_in", hydro::presets::jh750_stand_in),
     (
         "jh750_linear_stand_in",
         hydro::presets::jh750_linear_stand_in,
+    ),
+    ("jh750_bem_stand_in", hydro::presets::jh750_bem_stand_in),
+    (
+        "jh750_bem_free_sway_stand_in",
+        hydro::presets::jh750_bem_free_sway_stand_in,
     ),
     ("townsend_shenoi_4m", hydro::presets::townsend_shenoi_4m),
     ("seebar", hydro::presets::seebar),
@@ -222,8 +227,11 @@ impl Vessel {
 
     /// A built-in vessel by name: ``"jh750_stand_in"`` (the 7.5 m boat with
     /// its hull's GZ curve), ``"jh750_linear_stand_in"`` (the same with
-    /// linear restoring), ``"townsend_shenoi_4m"``, ``"seebar"``. Every
-    /// number and its source: docs/vessels.md.
+    /// linear restoring), ``"jh750_bem_stand_in"`` (the hull's
+    /// boundary-element database: radiation memory and wave excitation;
+    /// seas cut off at most at its 6 rad/s), ``"jh750_bem_free_sway_stand_in"``
+    /// (the same free to sway), ``"townsend_shenoi_4m"``, ``"seebar"``.
+    /// Every number and its source: docs/vessels.md.
     ///
     /// >>> import gyrostab as gs
     /// >>> gs.Vessel.preset("jh750_stand_in").displacement_mass

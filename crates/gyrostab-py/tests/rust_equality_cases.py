@@ -216,3 +216,18 @@ def test_sizing_a_stabiliser(reference):
         [r["sizing_total_mass"], r["sizing_reduction"], r["sizing_verified_reduction"], r["sizing_spin_rate"],
          r["sizing_damping"]],
     )
+
+
+def test_the_bem_stand_in_held_and_free_to_sway(reference):
+    # Last: the Rust program runs this case after every other one.
+    r = reference["bem"]
+    for name, preset in (("held", "jh750_bem_stand_in"), ("free", "jh750_bem_free_sway_stand_in")):
+        sim = gs.Simulation(
+            vessel=gs.Vessel.preset(preset),
+            gyros=gs.DoubleGyro.preset("jh750_stand_in_pair"),
+            sea=gs.Sea.irregular(gs.Spectrum.wmo_sea_state(3), seed=7, components=256, cutoff=6.0),
+            duration=30.0,
+        )
+        comparison = sim.compare()
+        run_matches(comparison.off, r[name]["off"])
+        run_matches(comparison.on, r[name]["on"])

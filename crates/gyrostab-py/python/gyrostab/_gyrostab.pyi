@@ -126,7 +126,14 @@ class Vessel:
     ) -> None: ...
     @staticmethod
     def preset(
-        name: Literal["jh750_stand_in", "jh750_linear_stand_in", "townsend_shenoi_4m", "seebar"],
+        name: Literal[
+            "jh750_stand_in",
+            "jh750_linear_stand_in",
+            "jh750_bem_stand_in",
+            "jh750_bem_free_sway_stand_in",
+            "townsend_shenoi_4m",
+            "seebar",
+        ],
     ) -> Vessel: ...
     @staticmethod
     def presets() -> list[str]: ...
