@@ -153,6 +153,12 @@ pub struct HydrodynamicsArgs {
     /// Highest order of the radiation-memory fit (even, 2 to 10).
     #[arg(long, value_name = "N", default_value_t = gyrostab::hydro::RadiationFitSettings::default().max_order)]
     pub max_order: usize,
+    /// Show the roll of the hull free to sway: the database's sway
+    /// equation eliminated with this displacement mass, kg (the database's
+    /// reference point must be the centre of gravity, as the built-in one's
+    /// is); without it, the roll–roll entries alone (the hull held in sway).
+    #[arg(long, value_name = "KG")]
+    pub free_to_sway: Option<f64>,
     /// Largest fit error accepted, a fraction: the lowest passive order
     /// within it is chosen.
     #[arg(long, value_name = "F", default_value_t = gyrostab::hydro::RadiationFitSettings::default().tolerance)]

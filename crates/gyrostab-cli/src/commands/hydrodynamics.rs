@@ -226,6 +226,29 @@ pub fn run(args: &HydrodynamicsArgs) -> Result<CommandOutput, CliError> {
             (BUILT_IN_SOURCE.to_owned(), scaling, hydrodynamics)
         }
     };
+    // Free to sway: the sway eliminated, the memory fitted afresh to the
+    // effective roll coefficients.
+    let (source, hydrodynamics) = match args.free_to_sway {
+        None => (source, hydrodynamics),
+        Some(mass) => {
+            let mass = positive("--free-to-sway", mass)?;
+            let sway_refused = |error: HydroError| {
+                CliError::Input(InputError::option(FieldError::new(
+                    "--free-to-sway",
+                    error.to_string(),
+                )))
+            };
+            let free = hydrodynamics
+                .database()
+                .free_to_sway(mass)
+                .map_err(sway_refused)?;
+            let hydrodynamics = Hydrodynamics::new(free, settings).map_err(sway_refused)?;
+            (
+                format!("{source}, free to sway at {mass} kg (sway eliminated)"),
+                hydrodynamics,
+            )
+        }
+    };
     let document = document(args, source, scaling, &hydrodynamics);
 
     let mut files = OutputFiles::new();
@@ -972,6 +995,34 @@ mod tests {
         // The per-heading table has a column per heading, 0 to 180°.
         for heading in ["0°", "30°", "90°", "150°", "180°"] {
             assert!(text.contains(heading), "{heading}");
+        }
+    }
+
+    #[test]
+    fn the_hull_free_to_sway_is_shown_with_its_effective_roll() {
+        let held = json(&[]);
+        let free = json(&["--free-to-sway", "3000"]);
+        assert!(
+            free["source"]
+                .as_str()
+                .unwrap()
+                .contains("free to sway at 3000 kg"),
+            "{}",
+            free["source"]
+        );
+        let infinite =
+            |document: &Value| document["added_inertia_infinite_kg_m2"].as_f64().unwrap();
+        // The library's elimination, through the command.
+        let expected = presets::jh750_hydrodynamics_free_to_sway().added_inertia_infinite();
+        assert!((infinite(&free) - expected).abs() <= 1e-9 * expected);
+        assert!(infinite(&free) < infinite(&held));
+        for bad in [
+            "--free-to-sway=0",
+            "--free-to-sway=-3000",
+            "--free-to-sway=nan",
+        ] {
+            let (field, message) = refusal(&[bad]);
+            assert_eq!(field, "--free-to-sway", "{message}");
         }
     }
 
