@@ -267,7 +267,7 @@ fn main() -> gyrostab::Result<()> {
         let comparison = Simulation::builder()
             .vessel(&vessel)
             .double_gyro(gyros::jh750_stand_in_pair())
-            .sea(Sea::irregular(wmo3_bem.clone(), 7, 256, 6.0))
+            .sea(Sea::irregular(wmo3_bem, 7, 256, 6.0))
             .duration(30.0)
             .build()?
             .compare()?;
