@@ -24,12 +24,13 @@
 //! ```
 //!
 //! that is ΔA44 = −Re(ΔZ)/ω² and ΔB44 = Im(ΔZ)/ω for ΔZ = −Z42 Z24 / Z22
-//! (the standard elimination of a linear degree of freedom; e.g. Faltinsen,
-//! *Sea Loads on Ships and Offshore Structures*, 1990, §3.3, for the coupled
-//! sway–roll–yaw equations). The sway is linear (radiation and inertia only;
-//! its viscous drag is left out), so the elimination holds in the time
-//! domain too with roll's nonlinear GZ and the gyros: the effective
-//! coefficients are then those the roll radiation memory is fitted to. At
+//! (the elimination of a linear degree of freedom from the coupled linear
+//! equations of motion, whose sway–roll–yaw block Faltinsen sets out in
+//! *Sea Loads on Ships and Offshore Structures*, 1990, ch. 3). The sway
+//! is linear (radiation and inertia only; its viscous drag is left out), so
+//! the elimination holds in the time domain too with roll's nonlinear GZ
+//! and the gyros: the effective coefficients are then those the roll
+//! radiation memory is fitted to. At
 //! zero and infinite frequency ΔA44 = −A42 A24 / (m + A22).
 
 use nalgebra::{Complex, Matrix2, Vector2};
