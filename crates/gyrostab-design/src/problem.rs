@@ -6,9 +6,11 @@ use gyrostab_bfo::{Bounds, Problem};
 use gyrostab_gyro::{GyroUnit, Rotor};
 use gyrostab_hydro::{RollModel, Vessel};
 use gyrostab_sim::frequency::{
-    CUTOFF_SLACK, FrequencyResponse, HullMomentSpectrum, ResponseStatistics,
+    CUTOFF_SLACK, FrequencyResponse, HullMomentSpectrum, ResponseStatistics, excitation_of,
 };
-use gyrostab_sim::{Ensemble, LANES, RunResult, Sea, SimError, Simulation, Unit, shared_unit};
+use gyrostab_sim::{
+    Ensemble, LANES, RunResult, Sea, SimError, Simulation, Unit, WaveExcitationModel, shared_unit,
+};
 
 use crate::assessment::{Assessment, Constraint, RotorProperties, SeaPerformance};
 use crate::envelope::EnvelopeAnalyser;
@@ -1111,9 +1113,14 @@ impl ConstraintKind {
 /// excitation (a design sea has no heading of its own).
 const BEAM_SEAS: f64 = std::f64::consts::FRAC_PI_2;
 
-/// The vessel's excitation database, if it has one.
+/// The vessel's excitation database where the time domain's default
+/// (`WaveExcitationModel::Automatic`) takes it: the simulation layer's own
+/// rule, so that both fidelities choose the same wave moment.
 fn database_excitation(vessel: &Vessel) -> Option<&gyrostab_hydro::ExcitationCoefficients> {
-    vessel.hydrodynamics().and_then(|h| h.excitation())
+    // `Automatic` never fails: it falls back to the slope model.
+    excitation_of(vessel, WaveExcitationModel::Automatic)
+        .ok()
+        .flatten()
 }
 
 /// The highest frequency of the vessel's excitation database, rad/s.
